@@ -157,12 +157,13 @@ class Stepper(Protocol):
     optional initial state and a :class:`~antiresonance.solvers.envelope.Recorder`.
 
     **Advances**: :meth:`advance` takes the steps ``[begin, end)`` of h of its compiled kernel, the step k
-    running from t = k h to (k + 1) h, handing the displacements to
-    :func:`antiresonance.solvers.envelope.record` after each step, and returns the next step to take (earlier
-    than ``end`` when ``record`` stopped the run).  Slicing a run into chunks must not change it.
+    running from t = k h to (k + 1) h, staging the displacements after each step
+    (:func:`antiresonance.solvers.envelope.stage`, :func:`~antiresonance.solvers.envelope.drain`), and returns
+    the next step to take (earlier than ``end`` when ``drain`` stopped the run).  Slicing a run into chunks
+    must not change it.
 
     **Reports**: ``station_names`` and ``stations`` (the (ns, 2) indices of y and z of each output station in
-    the displacement vector it hands to ``record``); ``parameters`` of the model; its step (:meth:`step`, the
+    the displacement vector it stages); ``parameters`` of the model; its step (:meth:`step`, the
     step rule applied to it, with a description); the steady response (:meth:`steady`); the largest step at
     which it is stable (:meth:`stable_step`, inf if unconditionally stable); the largest real part of the
     system's eigenvalues at a speed (:meth:`growth_rate`, the frozen-coefficient verdict); and its ``name``.

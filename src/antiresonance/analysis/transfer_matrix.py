@@ -412,23 +412,30 @@ def _decaying(eigenvalues: np.ndarray) -> bool:
     return bool(np.all(eigenvalues.real < 1e-9 * np.abs(eigenvalues)))
 
 
-def steady_criticals(response: ResponseResult) -> list[tuple[str, float]]:
-    """Labelled critical speeds ('y critical 1', 'z critical 2', …) of a steady response: the local maxima of
-    the largest amplitude over the output stations, per direction, above 5% of that direction's highest."""
+def steady_criticals(speeds: np.ndarray, amplitude: np.ndarray) -> list[tuple[str, float]]:
+    """Labelled critical speeds ('y critical 1', 'z critical 2', …) of a steady response (``amplitude``
+    (speed, station, y|z|…) m over ``speeds`` rad/s): the local maxima of the largest amplitude over the output
+    stations, per direction, above 5% of that direction's highest."""
     labelled = []
     for c, direction in ((0, "y"), (1, "z")):
-        top = np.max(response.amplitude[:, :, c], axis=1)
+        top = np.max(amplitude[:, :, c], axis=1)
         inner = np.flatnonzero((top[1:-1] > top[:-2]) & (top[1:-1] >= top[2:]) & (top[1:-1] > 0.05 * top.max())) + 1
-        labelled += [(f"{direction} critical {j + 1}", float(response.speeds[k])) for j, k in enumerate(inner)]
+        labelled += [(f"{direction} critical {j + 1}", float(speeds[k])) for j, k in enumerate(inner)]
     return labelled
+
+
+def steady_amplitudes(line: ShaftLine, speeds: np.ndarray, chain: Chain | None = None) -> np.ndarray:
+    """(len(speeds), output station, y|z|r) 0-pk amplitudes of the steady unbalance response, m (no stability
+    check, no peaks: what a run-up needs for its scale and its critical speeds)."""
+    return station_amplitudes(station_response(line, speeds, chain))[0]
 
 
 def line_critical_speeds(line: ShaftLine, top: float, points: int = 801) -> list[tuple[str, float]]:
     """:func:`steady_criticals` of the steady unbalance response on ``points`` speeds from rest to ``top``
     rad/s, ordered by speed: the critical speeds an engineer reads off the response, the bearings taken at each
     speed."""
-    response = unbalance_response(line, np.linspace(0.0, top, points), criticals=[])
-    return sorted(steady_criticals(response), key=lambda row: row[1])
+    speeds = np.linspace(0.0, top, points)
+    return sorted(steady_criticals(speeds, steady_amplitudes(line, speeds)), key=lambda row: row[1])
 
 
 def unbalance_response(line: ShaftLine, speeds: np.ndarray, criticals=None) -> ResponseResult:
@@ -447,15 +454,14 @@ def unbalance_response(line: ShaftLine, speeds: np.ndarray, criticals=None) -> R
     checks = np.linspace(speeds[0], speeds[-1], 9)
     stable = bool(all(_decaying(modes(line.system(float(s))).eigenvalues) for s in checks))
     names = tuple(s.name for s in line.outputs())
-    result = ResponseResult(speeds, station, amplitude, minor, names, [], stable, line.parameters())
-    criticals = steady_criticals(result) if criticals is None else criticals
+    criticals = steady_criticals(speeds, amplitude) if criticals is None else criticals
 
     def evaluate(at):
-        return dof_curves(names, station_amplitudes(station_response(line, at, chain))[0])
+        return dof_curves(names, steady_amplitudes(line, at, chain))
 
-    if criticals:  # an explicitly empty list asks for no peaks (the amplitudes only: run-up scale, criticals)
-        object.__setattr__(result, "peaks", refined_peaks(speeds, result.curves(), evaluate, criticals))
-    return result
+    # an explicitly empty list of criticals asks for no peaks
+    peaks = refined_peaks(speeds, dof_curves(names, amplitude), evaluate, criticals) if criticals else []
+    return ResponseResult(speeds, station, amplitude, minor, names, peaks, stable, line.parameters())
 
 
 def station_response(line: ShaftLine, speeds: np.ndarray, chain: Chain | None = None) -> np.ndarray:

@@ -208,6 +208,10 @@ def growing_motion(recorder, runup: RunUp, steady: Steady) -> dict | None:
     blocks = min(used, 4096) // BLOCK
     if blocks < WHIRL_BLOCKS + 1 or not np.any(steady.radius > 0):
         return None
+    last = recorder.envelope[used - BLOCK:used, :, 2].max(axis=0)
+    speed = runup.speed_start + runup.acceleration * recorder.times[used - 1]
+    if np.max(last / _steady_at(steady, np.array([speed]))[0]) < WHIRL_RATIO:
+        return None  # the cheap test first: it runs between every two chunks
     begin = used - blocks * BLOCK
     radius = recorder.envelope[begin:used, :, 2].reshape(blocks, BLOCK, -1).max(axis=1)
     speeds = runup.speed_start + runup.acceleration * recorder.times[begin + BLOCK - 1:used:BLOCK]

@@ -30,7 +30,7 @@ from ..models.shaft_line import ShaftLine
 from ..solvers.ttmm import TransferOperands, ttmm_chunk
 from .modes import modes
 from .stepper import RunUp, StepControl, Steady, forcing_frequencies, step_rule
-from .transfer_matrix import Chain, steady_criticals, unbalance_response
+from .transfer_matrix import Chain, steady_amplitudes, steady_criticals
 from .transient import RunUpResult, integrate
 
 
@@ -113,9 +113,9 @@ class TransferNewmark:
 
     def steady(self, excitation, runup: RunUp) -> Steady:
         speeds = np.linspace(runup.speed_start, runup.speed_end, 801)
-        response = unbalance_response(self.line, speeds, criticals=[])
-        criticals = steady_criticals(response) if self.criticals is None else list(self.criticals)
-        return Steady(speeds, response.amplitude[:, :, 2], criticals)
+        amplitude = steady_amplitudes(self.line, speeds)
+        criticals = steady_criticals(speeds, amplitude) if self.criticals is None else list(self.criticals)
+        return Steady(speeds, amplitude[:, :, 2], criticals)
 
     def stable_step(self, excitation) -> float:
         return math.inf  # average-acceleration Newmark is unconditionally stable

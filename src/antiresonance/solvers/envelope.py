@@ -1,11 +1,15 @@
 r"""What a run-up records after every step, shared by every compiled stepper (RK4, TTMM, …).
 
-Per output station s, given its displacements :math:`(y_s, z_s)` after a step, :func:`record`
+A stepper hands the displacements :math:`(y_s, z_s)` of its output stations after each step to :func:`stage`,
+which writes them (with the time and the angle of rotation) to a small buffer of ``BATCH`` steps; :func:`drain`
+then does the book-keeping on the staged steps in a loop of its own, apart from the stepper's arithmetic (mixed
+into the step loop it cost about as much as the RK4 step of the Jeffcott rotor).  Per output station s it
 
 * keeps the maximum over each revolution (the angle of rotation :math:`\varphi` advancing by 2π) of
   :math:`|y|`, :math:`|z|` and :math:`r = \sqrt{y^2 + z^2}`, refined by a parabola through the three samples (of
   the squares) around each sampled maximum, so the envelope is not limited by the sampling of the step;
-* stops the run at once, with status :data:`STATUS_AMPLITUDE_LIMIT` (or :data:`STATUS_NOT_FINITE` when a
+* stops the run at the first step (nothing after it is recorded; the stepper's own state may have gone on by up
+  to ``BATCH`` − 1 steps), with status :data:`STATUS_AMPLITUDE_LIMIT` (or :data:`STATUS_NOT_FINITE` when a
   displacement is no longer a finite number), when some r exceeds the :class:`Recorder`'s ``limit``;
 * writes the history (every ``history_every`` steps) and a ring of the last :data:`RING` samples taken every
   :math:`2^{ring\_shift}` steps (time, then y and z of every station), from which the driver measures the
@@ -25,11 +29,12 @@ from numba import njit
 
 STATUS_OK, STATUS_AMPLITUDE_LIMIT, STATUS_NOT_FINITE = 0, 1, 2
 RING = 4096  # samples in the ring of recent displacements (a power of two)
+BATCH = 64  # steps a stepper stages before the book-keeping runs on them
 REVOLUTIONS, NEXT_ANGLE, STATUS = range(3)  # entries of Recorder.counters
 
 
 class Recorder(NamedTuple):
-    """The arrays :func:`record` writes to (see the module docstring).
+    """The arrays :func:`drain` writes to (see the module docstring).
 
     ``stations`` (ns, 2) int indices of y and z of each output station in the stepper's displacement vector;
     ``track`` (ns, 3, 3) the revolution trackers [max, previous sample, sample before it] of y², z², r²;
@@ -103,49 +108,61 @@ def _close_revolution(track, counters, envelope, times, t):
 
 
 @njit(cache=True, inline="always")
-def record(rec, track, q, step, t1, angle):
-    """Book-keeping after step ``step`` (ending at time ``t1``, angle of rotation ``angle``) with the
-    displacements ``q``; ``track`` is the stepper's working copy of ``rec.track``.  True when the run stops."""
-    stations = rec.stations
-    limit_sq = rec.limit * rec.limit
-    over = False
+def stage(stations, batch, k, q, t1, angle):
+    """Row k of ``batch``: [t1, angle, y_1, z_1, …] of the output stations of the displacements q."""
+    batch[k, 0] = t1
+    batch[k, 1] = angle
     for s in range(stations.shape[0]):
-        y = q[stations[s, 0]]
-        z = q[stations[s, 1]]
-        y2 = y * y
-        z2 = z * z
-        _track(track, s, 0, y2)
-        _track(track, s, 1, z2)
-        _track(track, s, 2, y2 + z2)
-        if not y2 + z2 <= limit_sq:
-            over = True
+        batch[k, 2 + 2 * s] = q[stations[s, 0]]
+        batch[k, 3 + 2 * s] = q[stations[s, 1]]
+
+
+@njit(cache=True)
+def drain(rec, track, batch, count, first_step):
+    """The book-keeping of the ``count`` staged steps ``first_step, first_step + 1, …`` (see the module
+    docstring); ``track`` is the stepper's working copy of ``rec.track``.  The index of the step at which the run
+    stops, or −1 when it goes on."""
+    ns = rec.stations.shape[0]
+    limit_sq = rec.limit * rec.limit
     mask = (1 << rec.ring_shift) - 1
-    if (step + 1) & mask == 0:
-        row = (((step + 1) >> rec.ring_shift) - 1) & (RING - 1)
-        rec.ring[row, 0] = t1
-        for s in range(stations.shape[0]):
-            rec.ring[row, 1 + 2 * s] = q[stations[s, 0]]
-            rec.ring[row, 2 + 2 * s] = q[stations[s, 1]]
-    counters = rec.counters
-    if over:
-        status = STATUS_AMPLITUDE_LIMIT
-        for s in range(stations.shape[0]):
-            if not (math.isfinite(q[stations[s, 0]]) and math.isfinite(q[stations[s, 1]])):
-                status = STATUS_NOT_FINITE
-        counters[STATUS] = status
-        return True
     every = rec.history_every
-    if every > 0 and (step + 1) % every == 0:
-        row = (step + 1) // every - 1
-        if row < rec.history.shape[0]:
-            for s in range(stations.shape[0]):
-                rec.history[row, 2 * s] = q[stations[s, 0]]
-                rec.history[row, 2 * s + 1] = q[stations[s, 1]]
-    if angle >= counters[NEXT_ANGLE]:
-        _close_revolution(track, counters, rec.envelope, rec.times, t1)
-        while counters[NEXT_ANGLE] <= angle:
-            counters[NEXT_ANGLE] += 2.0 * math.pi
-    return False
+    counters = rec.counters
+    for k in range(count):
+        step = first_step + k
+        over = False
+        for s in range(ns):
+            y = batch[k, 2 + 2 * s]
+            z = batch[k, 3 + 2 * s]
+            y2 = y * y
+            z2 = z * z
+            _track(track, s, 0, y2)
+            _track(track, s, 1, z2)
+            _track(track, s, 2, y2 + z2)
+            if not y2 + z2 <= limit_sq:
+                over = True
+        if (step + 1) & mask == 0:
+            row = (((step + 1) >> rec.ring_shift) - 1) & (RING - 1)
+            rec.ring[row, 0] = batch[k, 0]
+            for c in range(2 * ns):
+                rec.ring[row, 1 + c] = batch[k, 2 + c]
+        if over:
+            status = STATUS_AMPLITUDE_LIMIT
+            for c in range(2 * ns):
+                if not math.isfinite(batch[k, 2 + c]):
+                    status = STATUS_NOT_FINITE
+            counters[STATUS] = status
+            return step
+        if every > 0 and (step + 1) % every == 0:
+            row = (step + 1) // every - 1
+            if row < rec.history.shape[0]:
+                for c in range(2 * ns):
+                    rec.history[row, c] = batch[k, 2 + c]
+        angle = batch[k, 1]
+        if angle >= counters[NEXT_ANGLE]:
+            _close_revolution(track, counters, rec.envelope, rec.times, batch[k, 0])
+            while counters[NEXT_ANGLE] <= angle:
+                counters[NEXT_ANGLE] += 2.0 * math.pi
+    return -1
 
 
 @njit(cache=True)

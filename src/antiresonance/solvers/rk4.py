@@ -19,8 +19,9 @@ constant and modulated parts) since rotor matrices are mostly zeros.  :math:`e^{
 rotates by :math:`e^{i\dot\Omega h^2/4}`), recomputed exactly every 1024 steps (counted from step 0, so that
 slicing a run changes nothing), so the loop calls no trigonometric function.  Nothing is allocated inside the loop.
 
-After every step it hands the displacements to :func:`antiresonance.solvers.envelope.record` (revolution
-envelope, amplitude limit, history, ring of recent samples), the book-keeping every stepper shares.
+After every step it stages the displacements (:func:`antiresonance.solvers.envelope.stage`), and every
+``BATCH`` steps :func:`~antiresonance.solvers.envelope.drain` does the book-keeping every stepper shares
+(revolution envelope, amplitude limit, history, ring of recent samples).
 
 The kernel is state-in/state-out and resumable: :func:`runup_chunk` advances steps ``[step_begin, step_end)``
 and keeps everything it needs between calls in ``x``, ``track`` and ``counters``, so a long integration can run
@@ -35,7 +36,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from .envelope import record
+from .envelope import BATCH, drain, stage
 from .sparse import SparseRows, assemble
 
 RESYNC = 1024  # steps between exact recomputations of the rotating phasors
@@ -138,7 +139,10 @@ def runup_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, x, p
     half = 0.5 * h
     chirp_re, chirp_im = math.cos(accel * half * half), math.sin(accel * half * half)
     ex_re, ex_im = math.cos(omega_ex * half), math.sin(omega_ex * half)
-    tr = rec.track.copy()  # a local copy: no aliasing with the state arrays, so it stays in cache lines/registers
+    tr = rec.track.copy()  # a local copy: no aliasing with the state arrays
+    batch = np.empty((BATCH, 2 + 2 * rec.stations.shape[0]))
+    stations = rec.stations
+    staged = 0
     modulated = omega_ex > 0.0 and wave_k.shape[0] + wave_c.shape[0] > 0
     ph = np.empty(6)
     t_begin = step_begin * h
@@ -190,9 +194,14 @@ def runup_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, x, p
                 kva[e] = kvb[e]
             for e in range(cva.shape[0]):
                 cva[e] = cvb[e]
-        if record(rec, tr, x, step, t1, omega_start * t1 + 0.5 * accel * t1 * t1):
-            rec.track[:] = tr
-            return step + 1
+        stage(stations, batch, staged, x, t1, omega_start * t1 + 0.5 * accel * t1 * t1)
+        staged += 1
+        if staged == BATCH or step == step_end - 1:
+            stop = drain(rec, tr, batch, staged, step + 1 - staged)
+            staged = 0
+            if stop >= 0:
+                rec.track[:] = tr
+                return stop + 1
     phasors[:] = ph
     rec.track[:] = tr
     return step_end

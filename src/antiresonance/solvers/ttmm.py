@@ -26,8 +26,8 @@ Bearing coefficients: tabulated against speed on one grid (``table_speeds``), li
 :math:`1 + g_C(\Omega_{ex}t)` (packed waveforms, :mod:`antiresonance.solvers.waveform`).  Unbalance:
 :math:`f = \operatorname{Re}[u\,e^{i\varphi}(\Omega^2 - i\dot\Omega)]`, :math:`\varphi = \Omega_s t + \dot\Omega t^2/2`.
 
-After every step the displacements go to :func:`antiresonance.solvers.envelope.record` (revolution envelope,
-amplitude limit, history, ring of recent samples), as for every stepper; resumable in chunks; nothing
+After every step the displacements are staged for :func:`antiresonance.solvers.envelope.drain` (revolution
+envelope, amplitude limit, history, ring of recent samples), as for every stepper; resumable in chunks; nothing
 allocated in the loop.
 """
 
@@ -39,7 +39,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from .envelope import record
+from .envelope import BATCH, drain, stage
 from .waveform import evaluate
 
 
@@ -156,6 +156,9 @@ def ttmm_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, q, v,
     qn = np.empty((n, 4))
     flat = q.reshape(4 * n)
     tr = rec.track.copy()
+    batch = np.empty((BATCH, 2 + 2 * rec.stations.shape[0]))
+    stations = rec.stations
+    staged = 0
     c0 = 4.0 / (h * h)
     c1 = 2.0 / h
     for step in range(step_begin, step_end):
@@ -245,8 +248,13 @@ def ttmm_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, q, v,
                 v[k, i] += 0.5 * h * (a[k, i] + a_new)
                 a[k, i] = a_new
                 q[k, i] = qn[k, i]
-        if record(rec, tr, flat, step, t1, phi):
-            rec.track[:] = tr
-            return step + 1
+        stage(stations, batch, staged, flat, t1, phi)
+        staged += 1
+        if staged == BATCH or step == step_end - 1:
+            stop = drain(rec, tr, batch, staged, step + 1 - staged)
+            staged = 0
+            if stop >= 0:
+                rec.track[:] = tr
+                return stop + 1
     rec.track[:] = tr
     return step_end
