@@ -37,6 +37,8 @@ from .stepper import RunUp, StepControl, Steady, forcing_frequencies, step_rule
 def assembled_operands(system: RotorSystem, excitation) -> AssembledOperands:
     """The :class:`AssembledOperands` of ``system`` under ``excitation``: sparse M⁻¹K, M⁻¹C with their
     waveforms, and M⁻¹u."""
+    require(not excitation.induces_force, "excitation.induced_force", "given",
+            "the pads' induced force is applied by a shaft line's TTMM run-up only")
     mass, damping, stiffness = system.matrices()
     inv = np.linalg.inv(mass)
     k_terms, wave_k, c_terms, wave_c = excitation.kernel_matrices(system)

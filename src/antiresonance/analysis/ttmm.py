@@ -28,6 +28,7 @@ from ..bearings.excitation import Excitation
 from ..errors import require
 from ..models.shaft_line import ShaftLine
 from ..solvers.ttmm import TransferOperands, ttmm_chunk
+from ..solvers.waveform import waveform_values
 from .modes import modes
 from .stepper import RunUp, StepControl, Steady, forcing_frequencies, step_rule
 from .transfer_matrix import Chain, steady_amplitudes, steady_criticals
@@ -55,10 +56,10 @@ def transfer_operands(line: ShaftLine, excitation: Excitation) -> TransferOperan
     waveforms and the unbalance u (real and imaginary parts, (N, 4))."""
     chain = Chain.of(line)
     bearing_of, grid, table = bearing_tables(line)
-    wave_k, wave_c = excitation.kernel_terms()
+    waves = excitation.coefficient_waves(len(line.bearings))
     u = line.unbalance_vector() / chain.scale[None, :]
-    return TransferOperands(chain.blocks, chain.mass, chain.gyro, bearing_of, grid, table, wave_k, wave_c,
-                            np.ascontiguousarray(u.real), np.ascontiguousarray(u.imag))
+    return TransferOperands(chain.blocks, chain.mass, chain.gyro, bearing_of, grid, table, waves.waves, waves.row,
+                            waves.scale, waves.force, np.ascontiguousarray(u.real), np.ascontiguousarray(u.imag))
 
 
 @dataclass(frozen=True, eq=False)
@@ -75,9 +76,16 @@ class TransferState:
 
 
 def initial_state(operands: TransferOperands, runup: RunUp) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(q, q̇, q̈) at rest at t = 0: q = q̇ = 0, M q̈ = f(0) (scaled, (N, 4) each)."""
+    """(q, q̇, q̈) at rest at t = 0: q = q̇ = 0, M q̈ = f(0), the unbalance and the pads' induced force at θ = 0
+    (scaled, (N, 4) each)."""
     force0 = ((operands.force_re + 1j * operands.force_im)
               * (runup.speed_start**2 - 1j * runup.acceleration)).real
+    for station in np.flatnonzero(operands.bearing_of >= 0):
+        b = operands.bearing_of[station]
+        k_yy = np.interp(runup.speed_start, operands.table_speeds, operands.table[b, :, 0])
+        for d in range(2):
+            if operands.force_row[b, d] >= 0:
+                force0[station, d] += k_yy * float(waveform_values(operands.waves[operands.force_row[b, d]], 0.0))
     zeros = np.zeros_like(operands.force_re)
     return zeros, zeros.copy(), np.linalg.solve(operands.mass, force0[:, :, None])[:, :, 0]
 

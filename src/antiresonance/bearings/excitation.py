@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 
@@ -29,6 +30,29 @@ from ..errors import InputError, require
 from ..solvers.waveform import HEADER, KIND_CODES, pack_term, waveform_values
 
 WAVEFORMS = tuple(KIND_CODES)
+SAME = np.arange(8)  # each coefficient scales its own waveform: the (1 + ε w) laws
+
+
+class CoefficientWaves(NamedTuple):
+    r"""How a shaft line's bearing coefficients vary with the pad phase θ, per bearing b and coefficient c of
+    [kyy, kyz, kzy, kzz, cyy, cyz, czy, czz]: :math:`k_c(\Omega) + k_{scale[b, c]}(\Omega)\,g_{row[b, c]}(\theta)`
+    with ``waves`` the packed waveform rows :math:`g`; ``force`` (nb, 2) the rows of the force the moving pads
+    induce in y and z, :math:`k_{yy}(\Omega)\,g(\theta)` N (−1: none)."""
+
+    waves: np.ndarray
+    row: np.ndarray
+    scale: np.ndarray
+    force: np.ndarray
+
+    @classmethod
+    def per_bearing(cls, stiffness_rows: np.ndarray, damping_rows: np.ndarray, n_bearings: int):
+        """Bearing b's K × (1 + g_K), C × (1 + g_C) with row b of each (row 0 for all when there is one)."""
+        own = np.arange(n_bearings) if stiffness_rows.shape[0] > 1 else np.zeros(n_bearings, dtype=np.int64)
+        row = np.empty((n_bearings, 8), dtype=np.int64)
+        row[:, :4] = own[:, None]
+        row[:, 4:] = stiffness_rows.shape[0] + own[:, None]
+        return cls(np.vstack([stiffness_rows, damping_rows]), row, np.tile(SAME, (n_bearings, 1)),
+                   -np.ones((n_bearings, 2), dtype=np.int64))
 
 
 @dataclass(frozen=True)
@@ -133,6 +157,12 @@ class Excitation:
             padded[: term.size] = term
             rows.append(padded[None, :])
         return rows[0], rows[1]
+
+    induces_force = False  # the (1 + ε w) law has no force of the pads' own
+
+    def coefficient_waves(self, n_bearings: int) -> CoefficientWaves:
+        """The same law on each of a shaft line's ``n_bearings`` bearings (the TTMM kernel's form)."""
+        return CoefficientWaves.per_bearing(*self.kernel_terms(), n_bearings)
 
     def kernel_matrices(self, system) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(K terms, waveform rows, C terms, waveform rows) for the run-up kernel: the system's bearing

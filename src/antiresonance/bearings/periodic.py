@@ -33,7 +33,7 @@ import numpy as np
 
 from ..errors import InputError, require
 from ..solvers.waveform import HEADER, pack_term
-from .excitation import Excitation
+from .excitation import CoefficientWaves, Excitation
 
 
 @dataclass(frozen=True, eq=False)
@@ -48,6 +48,9 @@ class PeriodicCoefficients:
         A_h, B_h of each slot's K (N/m) and C (N·s/m), harmonic 1 first.
     mean_stiffness, mean_damping : (n_slots, 2, 2)
         The slot's mean matrices (used for the depth estimates that set the RK4 step).
+    force_cos, force_sin : (n_slots, H, 2) arrays, optional
+        A_h, B_h of the force the moving pads induce on the journal (y, z), N; ``None``: left out (the paper's
+        model).  Only a shaft line's TTMM run-up applies it.
     """
 
     omega_ex: float
@@ -59,6 +62,8 @@ class PeriodicCoefficients:
     mean_damping: np.ndarray
     phase_c: float = 0.0
     waveform: str = "periodic"
+    force_cos: np.ndarray | None = None
+    force_sin: np.ndarray | None = None
 
     def __post_init__(self) -> None:
         require(math.isfinite(self.omega_ex) and self.omega_ex >= 0, "omega_ex", self.omega_ex, "must be ≥ 0 rad/s")
@@ -71,16 +76,27 @@ class PeriodicCoefficients:
             object.__setattr__(self, key, np.asarray(getattr(self, key), dtype=float))
             require(getattr(self, key).shape == (shape[0], 2, 2), key, getattr(self, key).shape,
                     f"must be ({shape[0]}, 2, 2)")
+        require((self.force_cos is None) == (self.force_sin is None), "force_sin", self.force_sin,
+                "the induced force needs both its cosine and sine parts")
+        for key in ("force_cos", "force_sin"):
+            if getattr(self, key) is not None:
+                object.__setattr__(self, key, np.asarray(getattr(self, key), dtype=float))
+                require(getattr(self, key).shape == shape[:2] + (2,), key, getattr(self, key).shape,
+                        f"must be {shape[:2] + (2,)} (n_slots, H, y|z)")
 
     @classmethod
-    def from_pad_motion(cls, results, harmonics: int = 4) -> "PeriodicCoefficients":
-        """One slot per :class:`~antiresonance.bearings.pad_motion.PadMotionResult` (all at the same Ω_ex)."""
+    def from_pad_motion(cls, results, harmonics: int = 4, induced_force: bool = False) -> "PeriodicCoefficients":
+        """One slot per :class:`~antiresonance.bearings.pad_motion.PadMotionResult` (all at the same Ω_ex);
+        with ``induced_force`` the force the moving pads induce comes along."""
         omegas = {r.omega_ex for r in results}
         require(len(omegas) == 1, "omega_ex", sorted(omegas), "every bearing must move at the same Ω_ex")
         parts = [(r.harmonics(r.stiffness, harmonics), r.harmonics(r.damping, harmonics)) for r in results]
+        force = [r.harmonics(r.force, harmonics) for r in results] if induced_force else None
         return cls(omegas.pop(), np.array([k[0] for k, _ in parts]), np.array([k[1] for k, _ in parts]),
                    np.array([c[0] for _, c in parts]), np.array([c[1] for _, c in parts]),
-                   np.array([r.mean_stiffness for r in results]), np.array([r.mean_damping for r in results]))
+                   np.array([r.mean_stiffness for r in results]), np.array([r.mean_damping for r in results]),
+                   force_cos=None if force is None else np.array([f[0] for f in force]),
+                   force_sin=None if force is None else np.array([f[1] for f in force]))
 
     @property
     def harmonics(self) -> int:
@@ -104,6 +120,41 @@ class PeriodicCoefficients:
     @property
     def active(self) -> bool:
         return self.omega_ex > 0 and (self.eps > 0 or self.eps_damping > 0)
+
+    @property
+    def induces_force(self) -> bool:
+        """Whether the table carries the force the moving pads induce (applied by the TTMM run-up only)."""
+        return self.force_cos is not None
+
+    def coefficient_waves(self, n_bearings: int) -> CoefficientWaves:
+        """The table on a shaft line's bearings (slot b = bearing b) as the TTMM kernel takes it.
+
+        The line's bearings change with speed and the table holds one speed's variation, so the variation is
+        carried relative to the slot's mean K_yy (stiffness terms and the induced force) or C_yy (damping
+        terms) and scaled with the line's own K_yy(Ω), C_yy(Ω): exact at the table's speed, and at other speeds
+        a variation in proportion to the film's stiffness.  The mean of the table (the static coefficients plus
+        a shift of second order in the pad amplitude) is the line's own."""
+        require(n_bearings == self.stiffness_cos.shape[0], "bearings", n_bearings,
+                f"the line has {n_bearings} bearings, the table {self.stiffness_cos.shape[0]} slots")
+        active = 1.0 if self.omega_ex > 0 else 0.0
+        waves, row, scale = [], np.empty((n_bearings, 8), dtype=np.int64), np.empty((n_bearings, 8), dtype=np.int64)
+        force = -np.ones((n_bearings, 2), dtype=np.int64)
+        for b in range(n_bearings):
+            for c in range(8):
+                i, j = divmod(c % 4, 2)
+                cos, sin, mean = ((self.stiffness_cos, self.stiffness_sin, self.mean_stiffness) if c < 4 else
+                                  (self.damping_cos, self.damping_sin, self.mean_damping))
+                reference = mean[b, 0, 0]
+                require(reference > 0, "mean_stiffness" if c < 4 else "mean_damping", reference,
+                        f"slot {b}'s mean yy coefficient must be > 0 (it scales the variation)")
+                row[b, c], scale[b, c] = len(waves), 0 if c < 4 else 4
+                waves.append(pack_term("fourier", active, 0.0, cos[b, :, i, j] / reference, sin[b, :, i, j] / reference))
+            if self.force_cos is not None:
+                for d in range(2):
+                    force[b, d] = len(waves)
+                    waves.append(pack_term("fourier", active, 0.0, self.force_cos[b, :, d] / self.mean_stiffness[b, 0, 0],
+                                           self.force_sin[b, :, d] / self.mean_stiffness[b, 0, 0]))
+        return CoefficientWaves(np.array(waves), row, scale, force)
 
     def kernel_matrices(self, system) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(K terms (2H, n, n), waveform rows, C terms, waveform rows) for the run-up kernel."""
@@ -197,6 +248,14 @@ class BearingExcitations:
             for kind, term in enumerate(law.kernel_terms()):
                 rows[kind, s, : term.shape[1]] = term[0]
         return rows[0], rows[1]
+
+    induces_force = False
+
+    def coefficient_waves(self, n_bearings: int) -> CoefficientWaves:
+        """Bearing b's own law (the TTMM kernel's form)."""
+        require(n_bearings == len(self.laws), "bearings", n_bearings,
+                f"the line has {n_bearings} bearings, the excitation {len(self.laws)} laws")
+        return CoefficientWaves.per_bearing(*self.kernel_terms(), n_bearings)
 
     def kernel_matrices(self, system) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(K terms (n_slots, n, n), waveform rows, C terms, waveform rows): slot s's own bearing matrices

@@ -22,8 +22,11 @@ K_{aa}`, :math:`S_{k+1} = K_{bb} - K_{ba}W_k^{-1}K_{ab}`; backward: :math:`u_k =
 e_k - r_k)`): 4×4 work per station, so the cost per step grows linearly with the number of stations.
 
 Bearing coefficients: tabulated against speed on one grid (``table_speeds``), linearly interpolated at
-:math:`\Omega_{n+1} = \Omega_s + \dot\Omega t_{n+1}` and multiplied by :math:`1 + g_K(\Omega_{ex}t)`,
-:math:`1 + g_C(\Omega_{ex}t)` (packed waveforms, :mod:`antiresonance.solvers.waveform`).  Unbalance:
+:math:`\Omega_{n+1} = \Omega_s + \dot\Omega t_{n+1}`, and modulated per coefficient,
+:math:`k_c(\Omega, \theta) = k_c(\Omega) + k_{s(c)}(\Omega)\,g_c(\theta)`, θ = Ω_ex t, with packed waveforms
+:math:`g_c` (:mod:`antiresonance.solvers.waveform`) and s(c) = c for the (1 + ε w) laws, s(c) = K_yy or C_yy for a
+Fourier table of real pad motion; the pads' induced force, if given, is :math:`k_{yy}(\Omega)\,g_F(\theta)`
+in y and z.  Unbalance:
 :math:`f = \operatorname{Re}[u\,e^{i\varphi}(\Omega^2 - i\dot\Omega)]`, :math:`\varphi = \Omega_s t + \dot\Omega t^2/2`.
 
 After every step the displacements are staged for :func:`antiresonance.solvers.envelope.drain` (revolution
@@ -47,9 +50,11 @@ class TransferOperands(NamedTuple):
     """What :func:`ttmm_chunk` integrates (all scaled alike, see
     :class:`antiresonance.analysis.transfer_matrix.Chain`): ``blocks`` (N-1, 8, 8) segment stiffness; ``mass``,
     ``gyro`` (N, 4, 4) station blocks; ``bearing_of`` (N,) int, bearing index of each station or -1;
-    ``table_speeds`` (ns,) rad/s and ``table`` (nb, ns, 8) [kyy, kyz, kzy, kzz, cyy, cyz, czy, czz]; ``wave_k``,
-    ``wave_c`` packed waveform rows (1 or nb, width): bearing b's K × (1 + g_K), C × (1 + g_C) with row b (one
-    row: the same for every bearing); ``force_re``,
+    ``table_speeds`` (ns,) rad/s and ``table`` (nb, ns, 8) [kyy, kyz, kzy, kzz, cyy, cyz, czy, czz]; ``waves``
+    packed waveform rows, ``wave_row`` and ``wave_scale`` (nb, 8) int: coefficient c of bearing b at the speed Ω
+    and pad phase θ is ``table[b, c](Ω) + table[b, wave_scale[b, c]](Ω) · waves[wave_row[b, c]](θ)``;
+    ``force_row`` (nb, 2) int: the force the moving pads induce on the journal in y and z,
+    ``table[b, 0](Ω) · waves[force_row[b, d]](θ)`` (−1: none); ``force_re``,
     ``force_im`` (N, 4) real and imaginary parts of the unbalance u (kg·m)."""
 
     blocks: np.ndarray
@@ -58,47 +63,40 @@ class TransferOperands(NamedTuple):
     bearing_of: np.ndarray
     table_speeds: np.ndarray
     table: np.ndarray
-    wave_k: np.ndarray
-    wave_c: np.ndarray
+    waves: np.ndarray
+    wave_row: np.ndarray
+    wave_scale: np.ndarray
+    force_row: np.ndarray
     force_re: np.ndarray
     force_im: np.ndarray
 
 
 @njit(cache=True, inline="always")
-def _lu4(w, piv):
-    """In-place LU factorisation with partial pivoting of a 4×4 matrix."""
+def _eliminate(t, m):
+    """Solve W X = B in place for the augmented 4 × (4 + m) matrix t = [W | B]: Gaussian elimination with
+    partial pivoting, then back substitution; X overwrites B (columns 4 … 3 + m)."""
     for c in range(4):
         p = c
-        big = abs(w[c, c])
+        big = abs(t[c, c])
         for r in range(c + 1, 4):
-            if abs(w[r, c]) > big:
-                big = abs(w[r, c])
+            if abs(t[r, c]) > big:
+                big = abs(t[r, c])
                 p = r
-        piv[c] = p
         if p != c:
-            for j in range(4):
-                w[c, j], w[p, j] = w[p, j], w[c, j]
-        inv = 1.0 / w[c, c]
+            for j in range(c, 4 + m):
+                t[c, j], t[p, j] = t[p, j], t[c, j]
+        inv = 1.0 / t[c, c]
         for r in range(c + 1, 4):
-            w[r, c] *= inv
-            for j in range(c + 1, 4):
-                w[r, j] -= w[r, c] * w[c, j]
-
-
-@njit(cache=True, inline="always")
-def _lu4_solve(w, piv, b):
-    """Solve in place with the factors of :func:`_lu4`."""
-    for c in range(4):
-        p = piv[c]
-        if p != c:
-            b[c], b[p] = b[p], b[c]
-    for r in range(1, 4):
-        for j in range(r):
-            b[r] -= w[r, j] * b[j]
+            f = t[r, c] * inv
+            for j in range(c + 1, 4 + m):
+                t[r, j] -= f * t[c, j]
     for r in range(3, -1, -1):
-        for j in range(r + 1, 4):
-            b[r] -= w[r, j] * b[j]
-        b[r] /= w[r, r]
+        inv = 1.0 / t[r, r]
+        for j in range(4, 4 + m):
+            x = t[r, j]
+            for c in range(r + 1, 4):
+                x -= t[r, c] * t[c, j]
+            t[r, j] = x * inv
 
 
 @njit(cache=True)
@@ -139,20 +137,21 @@ def ttmm_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, q, v,
         Index of the next step (``step_end`` unless the run stopped).
     """
     blocks, mass, gyro, bearing_of = ops.blocks, ops.mass, ops.gyro, ops.bearing_of
-    table_speeds, table, wave_k, wave_c, f_re, f_im = (ops.table_speeds, ops.table, ops.wave_k, ops.wave_c,
-                                                       ops.force_re, ops.force_im)
+    table_speeds, table, f_re, f_im = ops.table_speeds, ops.table, ops.force_re, ops.force_im
+    waves, wave_row, wave_scale, force_row = ops.waves, ops.wave_row, ops.wave_scale, ops.force_row
     n = mass.shape[0]
     nb = table.shape[0]
     coeff = np.empty((max(nb, 1), 8))
+    film = np.empty(8)  # the modulated coefficients of the bearing at hand
     xs = np.empty((n, 4, 4))
     ys = np.empty((n, 4))
     rhs = np.empty((n, 4))
     s = np.empty((4, 4))
     e = np.empty(4)
-    w = np.empty((4, 4))
+    t = np.empty((4, 9))
     dmp = np.empty((4, 4))
-    col = np.empty(4)
-    piv = np.empty(4, dtype=np.int64)
+    pq = np.empty(4)
+    dq = np.empty(4)
     qn = np.empty((n, 4))
     flat = q.reshape(4 * n)
     tr = rec.track.copy()
@@ -161,6 +160,12 @@ def ttmm_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, q, v,
     staged = 0
     c0 = 4.0 / (h * h)
     c1 = 2.0 / h
+    c4 = 4.0 / h
+    inertia = np.empty((n, 4, 4))  # 4/h² M_k + K_aa of the segment to the right: constant over the run
+    for k in range(n):
+        for i in range(4):
+            for j in range(4):
+                inertia[k, i, j] = c0 * mass[k, i, j] + (blocks[k, i, j] if k < n - 1 else 0.0)
     for step in range(step_begin, step_end):
         t1 = (step + 1) * h
         omega = omega_start + accel * t1
@@ -170,7 +175,6 @@ def ttmm_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, q, v,
         z_im = sin_phi * omega * omega - cos_phi * accel
         theta = omega_ex * t1
         cos_t, sin_t = math.cos(theta), math.sin(theta)
-        a_k = a_c = 1.0
         if nb > 0:
             _interpolate(table_speeds, table, omega, coeff)
         # forward sweep
@@ -180,62 +184,59 @@ def ttmm_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, q, v,
                 s[i, j] = 0.0
         for k in range(n):
             b = bearing_of[k]
+            for j in range(4):
+                pq[j] = c0 * q[k, j] + c4 * v[k, j] + a[k, j]
+                dq[j] = c1 * q[k, j] + v[k, j]
             for i in range(4):
                 for j in range(4):
                     dmp[i, j] = omega * gyro[k, i, j]
             if b >= 0:
-                row = b if wave_k.shape[0] > 1 else 0
-                a_k = 1.0 + evaluate(wave_k, row, cos_t, sin_t)
-                a_c = 1.0 + evaluate(wave_c, row, cos_t, sin_t)
+                for c in range(8):
+                    film[c] = coeff[b, c] + coeff[b, wave_scale[b, c]] * evaluate(waves, wave_row[b, c], cos_t,
+                                                                                   sin_t)
                 for i in range(2):
                     for j in range(2):
-                        dmp[i, j] += a_c * coeff[b, 4 + 2 * i + j]
+                        dmp[i, j] += film[4 + 2 * i + j]
             for i in range(4):
                 r = f_re[k, i] * z_re - f_im[k, i] * z_im
+                if b >= 0 and i < 2 and force_row[b, i] >= 0:
+                    r += coeff[b, 0] * evaluate(waves, force_row[b, i], cos_t, sin_t)
                 for j in range(4):
-                    r += mass[k, i, j] * (c0 * q[k, j] + 4.0 / h * v[k, j] + a[k, j]) \
-                        + dmp[i, j] * (c1 * q[k, j] + v[k, j])
+                    r += mass[k, i, j] * pq[j] + dmp[i, j] * dq[j]
                 rhs[k, i] = r
                 for j in range(4):
-                    w[i, j] = s[i, j] + c0 * mass[k, i, j] + c1 * dmp[i, j]
+                    t[i, j] = s[i, j] + inertia[k, i, j] + c1 * dmp[i, j]
             if b >= 0:
                 for i in range(2):
                     for j in range(2):
-                        w[i, j] += a_k * coeff[b, 2 * i + j]
+                        t[i, j] += film[2 * i + j]
             if k == n - 1:
                 break
             for i in range(4):
                 for j in range(4):
-                    w[i, j] += blocks[k, i, j]
-            _lu4(w, piv)
-            for j in range(4):
-                for i in range(4):
-                    col[i] = blocks[k, i, 4 + j]
-                _lu4_solve(w, piv, col)
-                for i in range(4):
-                    xs[k, i, j] = col[i]
+                    t[i, 4 + j] = blocks[k, i, 4 + j]
+                t[i, 8] = e[i] - rhs[k, i]
+            _eliminate(t, 5)  # [W⁻¹K_ab | W⁻¹(e − r)]
             for i in range(4):
-                col[i] = e[i] - rhs[k, i]
-            _lu4_solve(w, piv, col)
-            for i in range(4):
-                ys[k, i] = col[i]
-            for i in range(4):
-                acc = 0.0
                 for j in range(4):
-                    acc -= blocks[k, 4 + i, j] * ys[k, j]
+                    xs[k, i, j] = t[i, 4 + j]
+                ys[k, i] = t[i, 8]
+            for i in range(4):  # e = −K_ba W⁻¹(e − r), S = K_bb − K_ba W⁻¹K_ab
+                acc = 0.0
+                for m in range(4):
+                    acc -= blocks[k, 4 + i, m] * t[m, 8]
                 e[i] = acc
                 for j in range(4):
                     acc2 = blocks[k, 4 + i, 4 + j]
                     for m in range(4):
-                        acc2 -= blocks[k, 4 + i, m] * xs[k, m, j]
+                        acc2 -= blocks[k, 4 + i, m] * t[m, 4 + j]
                     s[i, j] = acc2
         # right end and backward sweep
-        _lu4(w, piv)
         for i in range(4):
-            col[i] = rhs[n - 1, i] - e[i]
-        _lu4_solve(w, piv, col)
+            t[i, 4] = rhs[n - 1, i] - e[i]
+        _eliminate(t, 1)
         for i in range(4):
-            qn[n - 1, i] = col[i]
+            qn[n - 1, i] = t[i, 4]
         for k in range(n - 2, -1, -1):
             for i in range(4):
                 acc = ys[k, i]
@@ -244,7 +245,7 @@ def ttmm_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, q, v,
                 qn[k, i] = -acc
         for k in range(n):
             for i in range(4):
-                a_new = c0 * (qn[k, i] - q[k, i]) - 4.0 / h * v[k, i] - a[k, i]
+                a_new = c0 * (qn[k, i] - q[k, i]) - c4 * v[k, i] - a[k, i]
                 v[k, i] += 0.5 * h * (a[k, i] + a_new)
                 a[k, i] = a_new
                 q[k, i] = qn[k, i]
