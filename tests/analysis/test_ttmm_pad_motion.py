@@ -29,7 +29,8 @@ def table(line, speed, harmonics=2, force=True, seed=3):
 
 def variation_hook(line, law, runup):
     """The table's variation as a force on the assembled coordinates: −ΔK q − ΔC q̇ + ΔF at each bearing,
-    scaled by the line's K_yy(Ω)/K̄_yy and C_yy(Ω)/C̄_yy (the documented TTMM form)."""
+    entry (i, j) scaled by √(K_ii(Ω) K_jj(Ω) / (K̄_ii K̄_jj)) (likewise C), the force in y by K_yy(Ω)/K̄_yy and in
+    z by K_zz(Ω)/K̄_zz (the documented TTMM form)."""
     index = [4 * line.index(b.station) for b in line.bearings]
 
     def series(cos, sin, theta):
@@ -42,9 +43,10 @@ def variation_hook(line, law, runup):
         out = np.zeros_like(q)
         for b, i in enumerate(index):
             k, c = line.bearings[b].at(speed)
-            k_ratio, c_ratio = k[0, 0] / law.mean_stiffness[b, 0, 0], c[0, 0] / law.mean_damping[b, 0, 0]
-            dk = k_ratio * series(law.stiffness_cos[b], law.stiffness_sin[b], theta)
-            dc = c_ratio * series(law.damping_cos[b], law.damping_sin[b], theta)
+            k_ratio = np.diag(k) / np.diag(law.mean_stiffness[b])
+            c_ratio = np.diag(c) / np.diag(law.mean_damping[b])
+            dk = np.sqrt(np.outer(k_ratio, k_ratio)) * series(law.stiffness_cos[b], law.stiffness_sin[b], theta)
+            dc = np.sqrt(np.outer(c_ratio, c_ratio)) * series(law.damping_cos[b], law.damping_sin[b], theta)
             out[i:i + 2] -= dk @ q[i:i + 2] + dc @ v[i:i + 2]
             if law.force_cos is not None:
                 out[i:i + 2] += k_ratio * series(law.force_cos[b], law.force_sin[b], theta)

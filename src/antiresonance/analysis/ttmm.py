@@ -82,10 +82,10 @@ def initial_state(operands: TransferOperands, runup: RunUp) -> tuple[np.ndarray,
               * (runup.speed_start**2 - 1j * runup.acceleration)).real
     for station in np.flatnonzero(operands.bearing_of >= 0):
         b = operands.bearing_of[station]
-        k_yy = np.interp(runup.speed_start, operands.table_speeds, operands.table[b, :, 0])
-        for d in range(2):
+        for d in range(2):  # scaled by k_yy, k_zz (columns 0, 3 of the table)
             if operands.force_row[b, d] >= 0:
-                force0[station, d] += k_yy * float(waveform_values(operands.waves[operands.force_row[b, d]], 0.0))
+                stiffness = np.interp(runup.speed_start, operands.table_speeds, operands.table[b, :, 3 * d])
+                force0[station, d] += stiffness * float(waveform_values(operands.waves[operands.force_row[b, d]], 0.0))
     zeros = np.zeros_like(operands.force_re)
     return zeros, zeros.copy(), np.linalg.solve(operands.mass, force0[:, :, None])[:, :, 0]
 

@@ -30,14 +30,18 @@ from ..errors import InputError, require
 from ..solvers.waveform import HEADER, KIND_CODES, pack_term, waveform_values
 
 WAVEFORMS = tuple(KIND_CODES)
-SAME = np.arange(8)  # each coefficient scales its own waveform: the (1 + ε w) laws
+SAME = np.repeat(np.arange(8)[:, None], 2, axis=1)  # each coefficient scales its own waveform: (1 + ε w) laws
+DIAGONAL = np.array([[4 * (c // 4) + 3 * i, 4 * (c // 4) + 3 * j]  # c's row and column diagonals (kyy = 0, kzz = 3)
+                     for c in range(8) for i, j in [divmod(c % 4, 2)]])
 
 
 class CoefficientWaves(NamedTuple):
     r"""How a shaft line's bearing coefficients vary with the pad phase θ, per bearing b and coefficient c of
-    [kyy, kyz, kzy, kzz, cyy, cyz, czy, czz]: :math:`k_c(\Omega) + k_{scale[b, c]}(\Omega)\,g_{row[b, c]}(\theta)`
-    with ``waves`` the packed waveform rows :math:`g`; ``force`` (nb, 2) the rows of the force the moving pads
-    induce in y and z, :math:`k_{yy}(\Omega)\,g(\theta)` N (−1: none)."""
+    [kyy, kyz, kzy, kzz, cyy, cyz, czy, czz]: :math:`k_c(\Omega) + r\,g_{row[b, c]}(\theta)` with ``waves`` the
+    packed waveform rows :math:`g` and r the coefficient ``scale[b, c, 0]`` when both ``scale[b, c]`` are the
+    same, else the geometric mean of the two (see :mod:`antiresonance.solvers.ttmm`); ``force`` (nb, 2) the rows
+    of the force the moving pads induce in y and z, :math:`k_{yy}(\Omega)\,g`, :math:`k_{zz}(\Omega)\,g` N
+    (−1: none)."""
 
     waves: np.ndarray
     row: np.ndarray
@@ -51,7 +55,7 @@ class CoefficientWaves(NamedTuple):
         row = np.empty((n_bearings, 8), dtype=np.int64)
         row[:, :4] = own[:, None]
         row[:, 4:] = stiffness_rows.shape[0] + own[:, None]
-        return cls(np.vstack([stiffness_rows, damping_rows]), row, np.tile(SAME, (n_bearings, 1)),
+        return cls(np.vstack([stiffness_rows, damping_rows]), row, np.tile(SAME, (n_bearings, 1, 1)),
                    -np.ones((n_bearings, 2), dtype=np.int64))
 
 

@@ -33,7 +33,7 @@ import numpy as np
 
 from ..errors import InputError, require
 from ..solvers.waveform import HEADER, pack_term
-from .excitation import CoefficientWaves, Excitation
+from .excitation import DIAGONAL, CoefficientWaves, Excitation
 
 
 @dataclass(frozen=True, eq=False)
@@ -127,34 +127,39 @@ class PeriodicCoefficients:
         return self.force_cos is not None
 
     def coefficient_waves(self, n_bearings: int) -> CoefficientWaves:
-        """The table on a shaft line's bearings (slot b = bearing b) as the TTMM kernel takes it.
+        r"""The table on a shaft line's bearings (slot b = bearing b) as the TTMM kernel takes it.
 
-        The line's bearings change with speed and the table holds one speed's variation, so the variation is
-        carried relative to the slot's mean K_yy (stiffness terms and the induced force) or C_yy (damping
-        terms) and scaled with the line's own K_yy(Ω), C_yy(Ω): exact at the table's speed, and at other speeds
-        a variation in proportion to the film's stiffness.  The mean of the table (the static coefficients plus
-        a shift of second order in the pad amplitude) is the line's own."""
+        The line's bearings change with speed and the table holds one speed's variation, so each entry's
+        variation is carried relative to the slot's mean diagonal coefficients of its row and column
+        (:math:`\Delta K_{ij}/\sqrt{\bar K_{ii}\bar K_{jj}}`, likewise C; the induced force in y over
+        :math:`\bar K_{yy}`, in z over :math:`\bar K_{zz}`) and scaled with the line's own diagonal coefficients
+        at Ω: exact at the table's speed, elsewhere the same relative modulation of each direction's film
+        stiffness and damping.  The mean of the table (the static coefficients plus a shift of second order in
+        the pad amplitude) is the line's own."""
         require(n_bearings == self.stiffness_cos.shape[0], "bearings", n_bearings,
                 f"the line has {n_bearings} bearings, the table {self.stiffness_cos.shape[0]} slots")
         active = 1.0 if self.omega_ex > 0 else 0.0
-        waves, row, scale = [], np.empty((n_bearings, 8), dtype=np.int64), np.empty((n_bearings, 8), dtype=np.int64)
+        waves, row = [], np.empty((n_bearings, 8), dtype=np.int64)
         force = -np.ones((n_bearings, 2), dtype=np.int64)
         for b in range(n_bearings):
             for c in range(8):
                 i, j = divmod(c % 4, 2)
-                cos, sin, mean = ((self.stiffness_cos, self.stiffness_sin, self.mean_stiffness) if c < 4 else
-                                  (self.damping_cos, self.damping_sin, self.mean_damping))
-                reference = mean[b, 0, 0]
-                require(reference > 0, "mean_stiffness" if c < 4 else "mean_damping", reference,
-                        f"slot {b}'s mean yy coefficient must be > 0 (it scales the variation)")
-                row[b, c], scale[b, c] = len(waves), 0 if c < 4 else 4
+                cos, sin, mean, key = ((self.stiffness_cos, self.stiffness_sin, self.mean_stiffness, "mean_stiffness")
+                                       if c < 4 else
+                                       (self.damping_cos, self.damping_sin, self.mean_damping, "mean_damping"))
+                diagonal = np.diag(mean[b])
+                require(bool(np.all(diagonal > 0)), key, diagonal.tolist(),
+                        f"slot {b}'s mean diagonal coefficients must be > 0 (they scale the variation)")
+                reference = np.sqrt(diagonal[i] * diagonal[j])
+                row[b, c] = len(waves)
                 waves.append(pack_term("fourier", active, 0.0, cos[b, :, i, j] / reference, sin[b, :, i, j] / reference))
             if self.force_cos is not None:
                 for d in range(2):
                     force[b, d] = len(waves)
-                    waves.append(pack_term("fourier", active, 0.0, self.force_cos[b, :, d] / self.mean_stiffness[b, 0, 0],
-                                           self.force_sin[b, :, d] / self.mean_stiffness[b, 0, 0]))
-        return CoefficientWaves(np.array(waves), row, scale, force)
+                    stiffness = self.mean_stiffness[b, d, d]
+                    waves.append(pack_term("fourier", active, 0.0, self.force_cos[b, :, d] / stiffness,
+                                           self.force_sin[b, :, d] / stiffness))
+        return CoefficientWaves(np.array(waves), row, np.tile(DIAGONAL, (n_bearings, 1, 1)), force)
 
     def kernel_matrices(self, system) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """(K terms (2H, n, n), waveform rows, C terms, waveform rows) for the run-up kernel."""

@@ -4,8 +4,9 @@ Writes to ``out_dir``: ``fig9_bearing_coefficients.png`` (stiffness and damping 
 with the ε = 0.4 band of K_yy and C_yy), ``fig10_runup_eps0.0.png`` … ``fig13_runup_eps0.8.png`` (run-up
 envelopes |y|, |z| at mid-span, left, and at bearing 1, right), ``fig_first_critical.png`` (mid-span |y|
 near the 1st critical for every ε), ``fig_response.png`` (steady transfer-matrix response),
-``fig_campbell.png``, NetCDF files of every result, and ``summary.md`` / ``summary.json`` against the
-numbers the paper gives.  The model (``data/turbine.toml``, written by ``examples/make_turbine.py``) is
+``fig_campbell.png``, ``fig_pad_motion.png`` (the run-ups on real pad motion, :mod:`.turbine_pad_motion`),
+NetCDF files of every result, and ``summary.md`` / ``summary.json`` against the numbers the paper gives, with
+the sideband resonances of every modulated run-up.  The model (``data/turbine.toml``, written by ``examples/make_turbine.py``) is
 calibrated on the 1st vertical critical only (core diameter); everything else follows from the assumptions
 in ``docs/turbine.md``.
 """
@@ -24,6 +25,7 @@ from ..analysis.transfer_matrix import campbell, unbalance_response
 from ..analysis.ttmm import ttmm_run_up
 from ..io.model_file import load_model
 from ..io.results import with_provenance, write_figure, write_json, write_netcdf, write_text
+from . import turbine_pad_motion as pad_motion
 from .comparison import comparison_markdown, comparison_row
 
 EPSILONS = (0.0, 0.4, 0.6, 0.8)
@@ -37,8 +39,11 @@ def model_path() -> Path:
 
 
 def _peak_in(speeds, values, low, high):
-    """(speed, value) of the largest value with low ≤ speed ≤ high."""
+    """(speed, value) of the largest value with low ≤ speed ≤ high; NaN, NaN when no speed is inside (a run-up
+    that stopped before ``low``)."""
     inside = np.flatnonzero((speeds >= low) & (speeds <= high))
+    if inside.size == 0:
+        return float("nan"), float("nan")
     k = inside[np.argmax(values[inside])]
     return float(speeds[k]), float(values[k])
 
@@ -171,10 +176,15 @@ def run(out_dir: Path, progress) -> dict:
                                    for e in EPSILONS) + ".",
         "Every run-up: " + "; ".join(f"ε={e}: {runs[e].message}" for e in EPSILONS) + ".",
     ]
+    pad_rows, pad_notes, pad_cases = pad_motion.run(out_dir, line, spec, criticals, runs, OMEGA0, progress)
+    side_notes, side_rows = pad_motion.sidebands(line, spec, runs, OMEGA0)
+    rows += pad_rows
+    extra += pad_notes + side_notes
     markdown = comparison_markdown("Steam-turbine shaft line (paper section 4)", rows, extra)
     summary = {"rows": rows, "convergence": convergence, "peaks": {str(k): r.peaks for k, r in runs.items()},
                "steady_peaks": response.peaks, "campbell_critical_speeds": camp.critical_speeds(),
-               "stable": {str(k): r.stable for k, r in runs.items()}, "notes": extra}
+               "stable": {str(k): r.stable for k, r in runs.items()}, "notes": extra,
+               "pad_motion": pad_cases, "sidebands": side_rows}
     write_json(summary, out_dir / "summary.json")
     write_text(markdown, out_dir / "summary.md")
     summary["markdown"] = markdown

@@ -23,10 +23,11 @@ e_k - r_k)`): 4×4 work per station, so the cost per step grows linearly with th
 
 Bearing coefficients: tabulated against speed on one grid (``table_speeds``), linearly interpolated at
 :math:`\Omega_{n+1} = \Omega_s + \dot\Omega t_{n+1}`, and modulated per coefficient,
-:math:`k_c(\Omega, \theta) = k_c(\Omega) + k_{s(c)}(\Omega)\,g_c(\theta)`, θ = Ω_ex t, with packed waveforms
-:math:`g_c` (:mod:`antiresonance.solvers.waveform`) and s(c) = c for the (1 + ε w) laws, s(c) = K_yy or C_yy for a
-Fourier table of real pad motion; the pads' induced force, if given, is :math:`k_{yy}(\Omega)\,g_F(\theta)`
-in y and z.  Unbalance:
+:math:`k_c(\Omega, \theta) = k_c(\Omega) + r_c(\Omega)\,g_c(\theta)`, θ = Ω_ex t, with packed waveforms
+:math:`g_c` (:mod:`antiresonance.solvers.waveform`) and :math:`r_c = k_c` for the (1 + ε w) laws, for a Fourier
+table of real pad motion the diagonal coefficient of c's row and column (their geometric mean off the
+diagonal); the pads' induced force, if given, is :math:`k_{yy}(\Omega)\,g_{F_y}(\theta)`,
+:math:`k_{zz}(\Omega)\,g_{F_z}(\theta)`.  Unbalance:
 :math:`f = \operatorname{Re}[u\,e^{i\varphi}(\Omega^2 - i\dot\Omega)]`, :math:`\varphi = \Omega_s t + \dot\Omega t^2/2`.
 
 After every step the displacements are staged for :func:`antiresonance.solvers.envelope.drain` (revolution
@@ -51,10 +52,11 @@ class TransferOperands(NamedTuple):
     :class:`antiresonance.analysis.transfer_matrix.Chain`): ``blocks`` (N-1, 8, 8) segment stiffness; ``mass``,
     ``gyro`` (N, 4, 4) station blocks; ``bearing_of`` (N,) int, bearing index of each station or -1;
     ``table_speeds`` (ns,) rad/s and ``table`` (nb, ns, 8) [kyy, kyz, kzy, kzz, cyy, cyz, czy, czz]; ``waves``
-    packed waveform rows, ``wave_row`` and ``wave_scale`` (nb, 8) int: coefficient c of bearing b at the speed Ω
-    and pad phase θ is ``table[b, c](Ω) + table[b, wave_scale[b, c]](Ω) · waves[wave_row[b, c]](θ)``;
+    packed waveform rows, ``wave_row`` (nb, 8) and ``wave_scale`` (nb, 8, 2) int: coefficient c of bearing b at
+    the speed Ω and pad phase θ is ``table[b, c](Ω) + r · waves[wave_row[b, c]](θ)`` with r = ``table[b, i](Ω)``
+    when both scale indices are i, else the geometric mean of ``table[b, i]`` and ``table[b, j]``;
     ``force_row`` (nb, 2) int: the force the moving pads induce on the journal in y and z,
-    ``table[b, 0](Ω) · waves[force_row[b, d]](θ)`` (−1: none); ``force_re``,
+    ``table[b, kyy|kzz](Ω) · waves[force_row[b, d]](θ)`` (−1: none); ``force_re``,
     ``force_im`` (N, 4) real and imaginary parts of the unbalance u (kg·m)."""
 
     blocks: np.ndarray
@@ -192,15 +194,16 @@ def ttmm_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, q, v,
                     dmp[i, j] = omega * gyro[k, i, j]
             if b >= 0:
                 for c in range(8):
-                    film[c] = coeff[b, c] + coeff[b, wave_scale[b, c]] * evaluate(waves, wave_row[b, c], cos_t,
-                                                                                   sin_t)
+                    si, sj = wave_scale[b, c, 0], wave_scale[b, c, 1]
+                    ref = coeff[b, si] if si == sj else math.sqrt(max(coeff[b, si] * coeff[b, sj], 0.0))
+                    film[c] = coeff[b, c] + ref * evaluate(waves, wave_row[b, c], cos_t, sin_t)
                 for i in range(2):
                     for j in range(2):
                         dmp[i, j] += film[4 + 2 * i + j]
             for i in range(4):
                 r = f_re[k, i] * z_re - f_im[k, i] * z_im
                 if b >= 0 and i < 2 and force_row[b, i] >= 0:
-                    r += coeff[b, 0] * evaluate(waves, force_row[b, i], cos_t, sin_t)
+                    r += coeff[b, 3 * i] * evaluate(waves, force_row[b, i], cos_t, sin_t)
                 for j in range(4):
                     r += mass[k, i, j] * pq[j] + dmp[i, j] * dq[j]
                 rhs[k, i] = r
