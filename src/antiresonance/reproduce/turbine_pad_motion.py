@@ -33,6 +33,7 @@ from ..bearings.reynolds import FilmModel
 from ..io.bearing_file import load_bearing_file
 from ..io.results import with_provenance, write_figure, write_netcdf
 
+PRELOAD = 0.75  # lobe preload of the turbine's 2-arc bearings (docs/turbine.md, "The Table 2 turbine" item 5)
 TARGETS = (0.4, 0.8)  # equivalent depth of K_yy the pad amplitude is chosen for
 PHASES = 32  # pad phases per period
 HARMONICS = 4  # Fourier harmonics of K(τ), C(τ), ΔF(τ) carried into the run-up
@@ -41,10 +42,12 @@ SIDEBAND_RATIO = 1.5  # a crossing whose orbit is this many times the unmodulate
 
 
 def bearing_films() -> list[tuple[FilmModel, np.ndarray]]:
-    """(film, load N) of the turbine's two bearings, in the line's order."""
+    """(film, load N) of the turbine's two bearings, in the line's order, with the lobe preload their speed
+    tables in ``data/turbine.toml`` were computed with (docs/turbine.md)."""
     out = []
     for k in (1, 2):
-        spec = load_bearing_file(Path(str(resources.files("antiresonance.data") / f"bearing_table2_{k}.toml")))
+        spec = load_bearing_file(Path(str(resources.files("antiresonance.data") / f"bearing_table2_{k}.toml")),
+                                 [f"bearing.preload={PRELOAD}"])
         out.append((FilmModel(spec.bearing, spec.grid), spec.load))
     return out
 
