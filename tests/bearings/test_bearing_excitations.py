@@ -80,3 +80,41 @@ def test_moving_bearings_share_one_excitation_frequency():
     assert law.omega_ex == 500.0 and law.active and law.eps == 0.2
     rows_k, rows_c = law.kernel_terms()
     assert rows_k.shape == rows_c.shape == (2, 6) and rows_k[1, 1] == 0.0
+
+
+def test_per_bearing_laws_scale_alike_to_a_depth_and_move_at_one_frequency():
+    """A map's point of per-bearing laws (issue 11): ε scales every bearing's depths by one factor (the deepest
+    to ε, each bearing's ε_C/ε_K kept), Ω_ex moves every bearing; a template of all-still bearings has nothing
+    to scale."""
+    from antiresonance.analysis.maps import at_depth
+
+    laws = BearingExcitations((Excitation(0.3, 300.0, eps_c=0.15), Excitation(0.1, 300.0)))
+    point = at_depth(laws, 0.15, 420.0)
+    assert [(law.eps, law.eps_c, law.omega_ex) for law in point.laws] == [(0.15, 0.075, 420.0),
+                                                                          (0.05, None, 420.0)]
+    assert point.eps == 0.15 and point.omega_ex == 420.0
+    assert not laws.scaled(0.0).active and laws.scaled(0.0).eps_damping == 0.0
+    still = BearingExcitations((Excitation(0.0, 300.0), Excitation(0.0, 300.0)))
+    assert at_depth(still, 0.0).eps == 0.0
+    with pytest.raises(InputError, match="nothing|no shape to scale"):
+        at_depth(still, 0.2)
+
+
+def test_a_floquet_line_over_eps_of_per_bearing_laws_is_that_of_each_point(paper_system, linear_rotor):
+    """The (Ω_ex, ε) map's continuation in ε on per-bearing laws (it raised a TypeError in
+    ``dataclasses.replace``): the same law on every bearing gives the whole-rotor line, and unequal laws give
+    at each ε the Floquet result of :func:`at_depth` there."""
+    from antiresonance.analysis.maps import at_depth, floquet_line
+
+    law = Excitation(0.4, 1338.24, eps_c=0.2)
+    whole = floquet_line(paper_system, law, 1300.0, [0.2, 0.4])
+    each = floquet_line(paper_system, BearingExcitations((law,)), 1300.0, [0.2, 0.4])
+    np.testing.assert_allclose(each["decay_rate"], whole["decay_rate"], rtol=1e-9)
+    system = linear_rotor.system(300.0)
+    laws = BearingExcitations((Excitation(0.4, 700.0), Excitation(0.1, 700.0, eps_c=0.0)))
+    line = floquet_line(system, laws, 650.0, [0.1, 0.3])
+    for k, eps in enumerate((0.1, 0.3)):
+        assert line["decay_rate"][k] == pytest.approx(floquet(system, at_depth(laws, eps, 650.0)).decay_rate,
+                                                      rel=1e-9)
+    assert line["decay_rate"][1] != pytest.approx(floquet_line(system, Excitation(0.4, 700.0), 650.0,
+                                                               [0.1, 0.3])["decay_rate"][1], rel=1e-6)

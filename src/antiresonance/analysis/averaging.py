@@ -149,9 +149,7 @@ def averaged_decay_rate(system: RotorSystem, excitation: Excitation, omega_ex_va
     mode enters or leaves the window.  Outside any resonance the group is the mode alone and σ is its
     unmodulated decay rate (first order).  ``form``: the :func:`modal_form` of ``system`` and ``excitation``,
     if already at hand (it does not depend on Ω_ex)."""
-    from dataclasses import replace
-
-    form = form if form is not None else modal_form(system, replace(excitation, omega_ex=1.0))
+    form = form if form is not None else modal_form(system, excitation.at_frequency(1.0))
     anchor = least_damped_index(form.eigenvalues) if target is None else target
     rates = []
     for omega_ex in np.atleast_1d(omega_ex_values):

@@ -64,18 +64,18 @@ def anti_resonance(problem: DesignProblem, omega_ex_values) -> dict:
     speed, n_modes, mode = problem.speed, problem.n_modes, problem.mode
 
     def decay(omega_ex):
-        return floquet(system, replace(excitation, omega_ex=float(omega_ex)), control, n_modes, speed,
+        return floquet(system, excitation.at_frequency(omega_ex), control, n_modes, speed,
                        check_truncation=False).decay_rate_of(mode)
 
     best, rate = _refine(decay, omega_ex_values)
-    at_best = floquet(system, replace(excitation, omega_ex=best), control, n_modes, speed, mode=mode)
+    at_best = floquet(system, excitation.at_frequency(best), control, n_modes, speed, mode=mode)
     target = least_damped_index(at_best.eigenvalues) if mode is None else at_best.mode_index(mode)
     number = int(at_best.modes[target])  # the target mode's number (ε = 0), as the rules number them
     frequencies = modes(system).natural_frequencies()[:n_modes]
     differences = [r for r in rule_frequencies(system, n_modes=n_modes) if r["kind"] == "difference"
                    and number in (r["mode_i"], r["mode_j"])]
     rule = min(differences, key=lambda r: abs(r["omega_ex_rad_s"] - best)) if differences else None
-    form = modal_form(system, replace(excitation, omega_ex=1.0))
+    form = modal_form(system, excitation.at_frequency(1.0))
     members = None
     if rule is not None:
         pair = (frequencies[rule["mode_i"] - 1], frequencies[rule["mode_j"] - 1])
@@ -90,7 +90,7 @@ def anti_resonance(problem: DesignProblem, omega_ex_values) -> dict:
     best_avg, rate_avg = _refine(averaged, omega_ex_values)
     return {"eps": excitation.eps, "eps_c": excitation.eps_damping, "omega_ex_rad_s": best,
             "decay_rate_per_s": rate, "effective_damping": at_best.effective_damping_of(mode), "mode": mode,
-            "decay_rate_eps0_per_s": floquet(system, replace(excitation, eps=0.0, eps_c=0.0, omega_ex=best),
+            "decay_rate_eps0_per_s": floquet(system, excitation.scaled(0.0).at_frequency(best),
                                              control, n_modes, check_truncation=False).decay_rate_of(mode),
             "averaging": {"omega_ex_rad_s": best_avg, "decay_rate_per_s": rate_avg},
             "rule": rule, "stable": at_best.stable, "truncation": at_best.truncation,
@@ -142,7 +142,7 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
     local = omega_grid[max(0, i - 1): i + 2]
     refined = anti_resonance(replace(problem, excitation=chosen), local) if local.size == 3 else None
     omega_ex = refined["omega_ex_rad_s"] if refined and refined["stable"] else float(omega_grid[i])
-    chosen = replace(chosen, omega_ex=omega_ex)
+    chosen = chosen.at_frequency(omega_ex)
     exponents = floquet(system, chosen, control, n_modes, speed, mode=mode)
 
     def half(k):
@@ -152,14 +152,14 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
         return runup_point(problem.model, law, problem.runup, problem.control, problem.output,
                            problem.operating_max, critical=speed, progress=half(k))
 
-    reference = verify(replace(excitation, eps=0.0, eps_c=0.0), 0)
+    reference = verify(excitation.scaled(0.0), 0)
     verified = verify(chosen, 1)
     reduction = 1 - verified["peak_first_critical"] / reference["peak_first_critical"]
     return {"omega_ex_rad_s": omega_ex, "eps": eps, "eps_c": chosen.eps_damping,
             "floquet": {"decay_rate_per_s": exponents.decay_rate_of(mode),
                         "effective_damping": exponents.effective_damping_of(mode), "mode": mode,
                         "stable": exponents.stable, "truncation": exponents.truncation,
-                        "decay_rate_eps0_per_s": floquet(system, replace(chosen, eps=0.0, eps_c=0.0), control,
+                        "decay_rate_eps0_per_s": floquet(system, chosen.scaled(0.0), control,
                                                          n_modes, check_truncation=False).decay_rate_of(mode)},
             "runup": verified, "runup_reference": reference, "peak_reduction": reduction,
             "instability_margin_rad_s": float(np.min(np.abs(unstable_omegas - omega_ex)))

@@ -157,11 +157,9 @@ def verify_design(model, excitation, design_speed: float, speeds: np.ndarray, ou
     "operating_max_unmodulated_m", "critical_peak_m", "critical_peak_unmodulated_m", "sidebands",
     "on_range_edge", "basis", "stability_checks", "harmonics"}``, on the harmonic-balance response at
     ``speeds`` (rad/s) of ``output``; ``omega_ex_range`` (low, high, step) the searched range."""
-    from dataclasses import replace
-
     top = speeds[-1] if operating_max is None else operating_max
     balance = harmonic_balance(model, excitation, speeds)
-    plain = harmonic_balance(model, replace(excitation, eps=0.0, eps_c=0.0), speeds)
+    plain = harmonic_balance(model, excitation.scaled(0.0), speeds)
     curve, reference = balance.curves()[output], plain.curves()[output]
     window = (design_speed * (1 - CRITICAL_WINDOW), design_speed * (1 + CRITICAL_WINDOW))
     checks = stability_speeds(model, excitation, float(speeds[0]), float(top), stability_grid, n_modes, kind,
@@ -243,7 +241,7 @@ def stability_map(model, excitation, omega_ex_values, speeds, n_modes=None, kind
         system = model.system(float(speed)) if speed_dependent(model) else (
             model.system() if hasattr(model, "system") else model)
         for i, omega_ex in enumerate(omega_ex_values):
-            result = floquet(system, replace(excitation, omega_ex=float(omega_ex)), control, n_modes,
+            result = floquet(system, excitation.at_frequency(omega_ex), control, n_modes,
                              check_truncation=False)
             values[i, j] = float(np.max(result.exponents.real[result.resolved]))
     if columns.size < speeds.size:

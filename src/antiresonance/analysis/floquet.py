@@ -374,13 +374,8 @@ def _match(previous: np.ndarray, current: np.ndarray) -> np.ndarray:
 
 
 def scaled(excitation, scale: float):
-    """``excitation`` with both depths ε_K and ε_C multiplied by ``scale`` (a table law only at scale 1)."""
-    if scale == 1.0:
-        return excitation
-    require(isinstance(excitation, Excitation), "modulation", type(excitation).__name__,
-            "depth scaling needs a Excitation (ε, Ω_ex) law")
-    eps_c = None if excitation.eps_c is None else scale * excitation.eps_c
-    return replace(excitation, eps=scale * excitation.eps, eps_c=eps_c)
+    """``excitation`` with its modulation depths (ε_K and ε_C, or a table's harmonics) multiplied by ``scale``."""
+    return excitation if scale == 1.0 else excitation.scaled(scale)
 
 
 def floquet_path(system: RotorSystem, excitation: Excitation, scales=(1.0,),

@@ -19,7 +19,7 @@ identify a stored map (the sweep store's resume key, :mod:`antiresonance.sweeps.
 from __future__ import annotations
 
 import math
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field
 from functools import cached_property
 from typing import Any
 
@@ -72,15 +72,12 @@ class DesignProblem:
         return self.model.system(self.speed)
 
 
-def at_depth(excitation: Excitation, eps: float, omega_ex: float | None = None) -> Excitation:
-    """``excitation`` at ε_K = ``eps`` (and Ω_ex = ``omega_ex`` if given), ε_C kept in the template's ratio
-    ε_C/ε_K (equal when ``eps_c`` is unset or ε_K = 0 in the template)."""
-    eps_c = None
-    if excitation.eps_c is not None:
-        ratio = excitation.eps_c / excitation.eps if excitation.eps > 0 else 1.0
-        eps_c = min(ratio * eps, 0.999)
-    return replace(excitation, eps=float(eps), eps_c=eps_c,
-                   omega_ex=excitation.omega_ex if omega_ex is None else float(omega_ex))
+def at_depth(excitation, eps: float, omega_ex: float | None = None):
+    """``excitation`` at ε_K = ``eps`` (and Ω_ex = ``omega_ex`` if given): an :class:`Excitation` keeps its ratio
+    ε_C/ε_K (equal when ``eps_c`` is unset or ε_K = 0 in the template); per-bearing laws
+    (:class:`~antiresonance.bearings.periodic.BearingExcitations`) are scaled alike, the deepest to ``eps``."""
+    law = excitation.at_depth(float(eps))
+    return law if omega_ex is None else law.at_frequency(omega_ex)
 
 
 def floquet_line(system, excitation: Excitation, omega_ex: float, eps_values,

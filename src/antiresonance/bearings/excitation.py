@@ -21,7 +21,7 @@ The compiled integrators take a modulation as *terms*: matrices :math:`K_j, C_j`
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -82,6 +82,22 @@ class Excitation:
             object.__setattr__(self, "_scale", 1.0 / peak)
         elif self.fourier_cos or self.fourier_sin:
             raise InputError("fourier_cos", self.fourier_cos, "fourier coefficients need waveform = 'fourier'")
+
+    def scaled(self, factor: float) -> "Excitation":
+        """This law with both depths ε_K and ε_C multiplied by ``factor``."""
+        return replace(self, eps=factor * self.eps, eps_c=None if self.eps_c is None else factor * self.eps_c)
+
+    def at_depth(self, eps: float) -> "Excitation":
+        """This law at ε_K = ``eps``, ε_C kept in its ratio ε_C/ε_K (equal when ``eps_c`` is unset or ε_K = 0)."""
+        eps_c = None
+        if self.eps_c is not None:
+            ratio = self.eps_c / self.eps if self.eps > 0 else 1.0
+            eps_c = min(ratio * eps, 0.999)
+        return replace(self, eps=float(eps), eps_c=eps_c)
+
+    def at_frequency(self, omega_ex: float) -> "Excitation":
+        """This law at Ω_ex = ``omega_ex`` (rad/s)."""
+        return replace(self, omega_ex=float(omega_ex))
 
     @property
     def eps_damping(self) -> float:

@@ -27,7 +27,7 @@ stiffness and damping are what the rotor's bearing matrices should be.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -81,6 +81,18 @@ class PeriodicCoefficients:
         return cls(omegas.pop(), np.array([k[0] for k, _ in parts]), np.array([k[1] for k, _ in parts]),
                    np.array([c[0] for _, c in parts]), np.array([c[1] for _, c in parts]),
                    np.array([r.mean_stiffness for r in results]), np.array([r.mean_damping for r in results]))
+
+    def scaled(self, factor: float) -> "PeriodicCoefficients":
+        """This table with every harmonic (the variation about the mean) multiplied by ``factor``."""
+        return replace(self, **{key: factor * getattr(self, key)
+                                for key in ("stiffness_cos", "stiffness_sin", "damping_cos", "damping_sin")})
+
+    def at_depth(self, eps: float) -> "PeriodicCoefficients":
+        """This table scaled to the stiffness depth bound :attr:`eps` = ``eps``."""
+        return self.scaled(_depth_factor(eps, self.eps, "a pad-motion table"))
+
+    def at_frequency(self, omega_ex: float) -> "PeriodicCoefficients":
+        return replace(self, omega_ex=float(omega_ex))
 
     @property
     def harmonics(self) -> int:
@@ -147,6 +159,18 @@ class BearingExcitations:
     @classmethod
     def of(cls, laws) -> "BearingExcitations":
         return cls(tuple(laws))
+
+    def scaled(self, factor: float) -> "BearingExcitations":
+        """Every bearing's depths ε_K and ε_C multiplied by ``factor`` (their ratios to each other kept)."""
+        return BearingExcitations(tuple(law.scaled(factor) for law in self.laws))
+
+    def at_depth(self, eps: float) -> "BearingExcitations":
+        """Every bearing's law scaled alike so that the deepest ε_K is ``eps`` (each bearing's ε_C/ε_K kept)."""
+        return self.scaled(_depth_factor(eps, self.eps, "per-bearing excitation"))
+
+    def at_frequency(self, omega_ex: float) -> "BearingExcitations":
+        """Every bearing moving at Ω_ex = ``omega_ex`` (rad/s)."""
+        return BearingExcitations(tuple(law.at_frequency(omega_ex) for law in self.laws))
 
     @property
     def _moving(self) -> tuple[Excitation, ...]:
@@ -215,3 +239,14 @@ class BearingExcitations:
                 unit[s] = matrices[index] / slot.count
                 out.append(system.place_bearings(unit))
         return np.array(k_terms), wave_k, np.array(c_terms), wave_c
+
+
+def _depth_factor(eps: float, template: float, what: str) -> float:
+    """The factor taking a law of depth ``template`` to depth ``eps``; a law of depth 0 has nothing to scale."""
+    require(math.isfinite(eps) and 0 <= eps < 1, "eps", eps, "must be in [0, 1)")
+    if eps == 0:
+        return 0.0
+    require(template > 0, "excitation.eps", template,
+            f"{what} with every depth ε = 0 has no shape to scale to ε = {eps:g}: give one bearing ε > 0 "
+            "(its [bearing.excitation] eps)")
+    return eps / template

@@ -87,9 +87,9 @@ def run(args) -> int:
     problem = design_problem(args, spec, operating_max=operating_max, announce=notes.append)
     omega, system = problem.speed, problem.system
     output_dof(args.output, system)
-    deepest = replace(spec.excitation, omega_ex=high, eps=args.eps_max, eps_c=None)
+    deepest = at_depth(spec.excitation, args.eps_max, high)
     runup_steps(args, spec.runup, spec.control, deepest)
-    floquet_steps(args, system, replace(deepest, omega_ex=low), problem.floquet_control)
+    floquet_steps(args, system, deepest.at_frequency(low), problem.floquet_control)
     for note in notes:
         stderr(note)
     if problem.mode is None:  # the critical being designed for, never an undamped local mode
@@ -109,7 +109,7 @@ def run(args) -> int:
     design_map = design.pop("map")
     output = args.output or f"{system.stations[0].name}_r"
     step = (high - low) / max(n_omega - 1, 1)
-    point = replace(at_depth(spec.excitation, design["eps"]), omega_ex=design["omega_ex_rad_s"])
+    point = at_depth(spec.excitation, design["eps"], design["omega_ex_rad_s"])
     speeds = np.linspace(spec.runup.speed_start, spec.runup.speed_end, 401)
     checks = verify_design(spec.model, point, omega, speeds, output, operating_max, (low, high, step),
                            {"kind": args.basis if n_modes is not None else "full", "modes": n_modes,

@@ -58,11 +58,9 @@ def operating_max(text: str | None, key: str = "--operating-max") -> float | Non
 
 
 def run(args) -> int:
-    from dataclasses import replace
-
     import xarray as xr
 
-    from ..analysis.maps import MAP_KINDS
+    from ..analysis.maps import MAP_KINDS, at_depth
     from ..analysis.rules import instability_bands, rule_frequencies
     from ..errors import InputError
     from ..io.results import dumps, with_provenance
@@ -85,11 +83,9 @@ def run(args) -> int:
     output_dof(args.output, system)
     deepest = float(eps[-1])
     if not kind.shows_stability:  # a run-up map: the fastest excitation sets the step
-        runup_steps(args, spec.runup, spec.control, replace(spec.excitation, omega_ex=float(omega_ex[-1]),
-                                                            eps=deepest, eps_c=None))
+        runup_steps(args, spec.runup, spec.control, at_depth(spec.excitation, deepest, omega_ex[-1]))
     else:  # the slowest excitation has the longest period
-        floquet_steps(args, system, replace(spec.excitation, omega_ex=float(omega_ex[0]), eps=deepest, eps_c=None),
-                      problem.floquet_control)
+        floquet_steps(args, system, at_depth(spec.excitation, deepest, omega_ex[0]), problem.floquet_control)
     provenance = with_provenance(xr.Dataset(), system.parameters, spec.source).attrs
     with progress_bar(f"{kind.name} map, points", not args.no_progress) as bar:
         design_map, computed = run_map(kind, problem, omega_ex, eps, args.out, scheduler=args.scheduler,

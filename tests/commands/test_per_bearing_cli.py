@@ -1,0 +1,88 @@
+"""Maps and designs over ε of a model whose bearings carry their own excitation (issue 11): ε scales every
+bearing's law alike (they raised a TypeError in ``dataclasses.replace``), and a model of still bearings only
+has no law to scale (exit 2, one line)."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+MODEL = """
+[model]
+type = "shaft_line"
+name = "two bearings with their own excitation"
+[rotor]
+start = "left"
+nominal_speed = 200.0
+[[segment]]
+length = 1.0
+outer_diameter = 0.1
+divisions = 4
+end = "mid"
+[[segment]]
+length = 1.0
+outer_diameter = 0.1
+divisions = 4
+end = "right"
+[[added_mass]]
+station = "mid"
+mass = 50.0
+polar = 2.0
+diametral = 1.0
+[[bearing]]
+station = "left"
+stiffness = [[5e7, 1e7], [-1e7, 3e7]]
+damping = [[2e4, 1e3], [1e3, 3e4]]
+[bearing.excitation]
+eps = {left}
+[[bearing]]
+station = "right"
+stiffness = [[5e7, 1e7], [-1e7, 3e7]]
+damping = [[2e4, 1e3], [1e3, 3e4]]
+[bearing.excitation]
+eps = {right}
+[[unbalance]]
+station = "mid"
+magnitude = 1e-3
+[excitation]
+omega_ex = 300.0
+[runup]
+speed_start = 100.0
+speed_end = 400.0
+acceleration = 200.0
+"""
+
+
+def cli(*args):
+    return subprocess.run([sys.executable, "-m", "antiresonance.cli", *args], capture_output=True, text=True)
+
+
+def model(tmp_path, left=0.3, right=0.1):
+    path = tmp_path / "per_bearing.toml"
+    path.write_text(MODEL.replace("{left}", str(left)).replace("{right}", str(right)))
+    return str(path)
+
+
+def test_a_floquet_map_over_eps_of_per_bearing_laws(tmp_path):
+    process = cli("map", model(tmp_path), "--omega-ex", "200:400:2", "--eps", "0:0.3:2", "--speed", "200",
+                  "--modes", "4", "--out", str(tmp_path / "map.nc"), "--workers", "1", "--no-progress", "--json")
+    assert process.returncode == 0, process.stderr
+    summary = json.loads(process.stdout)
+    assert summary["points"] == 4 and summary["best"] is not None
+
+
+def test_a_design_over_eps_of_per_bearing_laws(tmp_path):
+    process = cli("design", model(tmp_path), "--speed", "critical1", "--omega-ex-range", "100:400",
+                  "--eps-max", "0.3", "--grid", "3x1", "--modes", "4", "--no-progress", "--json")
+    assert process.returncode == 0, process.stderr
+    design = json.loads(process.stdout)
+    assert design["eps"] == 0.3 and 100.0 <= design["omega_ex_rad_s"] <= 400.0
+
+
+def test_per_bearing_laws_all_still_have_no_depth_to_scale(tmp_path):
+    process = cli("map", model(tmp_path, 0.0, 0.0), "--omega-ex", "200:400:2", "--eps", "0:0.3:2", "--speed",
+                  "200", "--modes", "4", "--out", str(tmp_path / "map.nc"), "--workers", "1", "--no-progress")
+    assert process.returncode == 2, process.stderr
+    lines = process.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("antiresonance: error: excitation.eps = 0.0") and "ε > 0" in lines[0]
