@@ -2,7 +2,8 @@
 
 Every check on user input raises :class:`InputError`, which names the key (as the user wrote it, e.g.
 ``excitation.eps``), the offending value and the allowed range.  The CLI turns it into one line on stderr
-and exit status 2.
+and exit status 2; an :class:`InputWarning` (a value accepted but unlikely to be meant) into one line
+``antiresonance: warning: …``.
 """
 
 from __future__ import annotations
@@ -20,6 +21,10 @@ class InputError(ValueError):
     def under(self, prefix: str) -> "InputError":
         """The same error with its key placed under ``prefix`` (``"rotor"`` + ``"disc_mass"``)."""
         return InputError(f"{prefix}.{self.key}" if prefix else self.key, self.value, self.allowed)
+
+
+class InputWarning(UserWarning):
+    """A user-supplied value that is accepted but probably not meant; the message names the key and value."""
 
 
 def require(condition: bool, key: str, value: object, allowed: str) -> None:

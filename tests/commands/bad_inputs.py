@@ -258,6 +258,8 @@ for key, value in (("pad_motion.amplitudes", "[1.5]"), ("pad_motion.amplitudes",
          "--set", f"{key}={value}")
 
 # --- command-line options -----------------------------------------------------------------------------------
+for argv in (["pump"], ["Jeffcott"], [], ["--out", "{DIR}", "jeffcott"]):
+    _add("option value", "--out" if "--out" in argv else "KIND", "schema", *argv)
 _add("bearing file", "stop = 4.0", "bearing", "{B}", "--no-progress", "--set", "speeds.stop=4.0")
 for value in ("nan", "inf", "-1", "critical0", "critical99", "fast", "100 furlongs", "-inf rpm"):
     _add("option value", "--speed", "floquet", "{J}", "--speed", value, "--set", "excitation.eps=0.3")

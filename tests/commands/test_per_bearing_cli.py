@@ -5,62 +5,18 @@ has no law to scale (exit 2, one line)."""
 from __future__ import annotations
 
 import json
-import subprocess
-import sys
 
-MODEL = """
-[model]
-type = "shaft_line"
-name = "two bearings with their own excitation"
-[rotor]
-start = "left"
-nominal_speed = 200.0
-[[segment]]
-length = 1.0
-outer_diameter = 0.1
-divisions = 4
-end = "mid"
-[[segment]]
-length = 1.0
-outer_diameter = 0.1
-divisions = 4
-end = "right"
-[[added_mass]]
-station = "mid"
-mass = 50.0
-polar = 2.0
-diametral = 1.0
-[[bearing]]
-station = "left"
-stiffness = [[5e7, 1e7], [-1e7, 3e7]]
-damping = [[2e4, 1e3], [1e3, 3e4]]
-[bearing.excitation]
-eps = {left}
-[[bearing]]
-station = "right"
-stiffness = [[5e7, 1e7], [-1e7, 3e7]]
-damping = [[2e4, 1e3], [1e3, 3e4]]
-[bearing.excitation]
-eps = {right}
-[[unbalance]]
-station = "mid"
-magnitude = 1e-3
-[excitation]
-omega_ex = 300.0
-[runup]
-speed_start = 100.0
-speed_end = 400.0
-acceleration = 200.0
-"""
-
-
-def cli(*args):
-    return subprocess.run([sys.executable, "-m", "antiresonance.cli", *args], capture_output=True, text=True)
+from test_shaft_line_cli import MODEL, cli  # the two-bearing line of the shaft-line CLI contract
 
 
 def model(tmp_path, left=0.3, right=0.1):
+    """That line with its bearings moving at depths ``left``, ``right`` by their own [bearing.excitation]."""
+    text = MODEL.replace('[[bearing]]\nstation = "right"', f'[bearing.excitation]\neps = {left}\n[[bearing]]\n'
+                                                           'station = "right"')
+    text = text.replace("[[unbalance]]", f"[bearing.excitation]\neps = {right}\n[[unbalance]]")
     path = tmp_path / "per_bearing.toml"
-    path.write_text(MODEL.replace("{left}", str(left)).replace("{right}", str(right)))
+    path.write_text(text + "[excitation]\nomega_ex = 300.0\n")
+    assert text.count("[bearing.excitation]") == 2
     return str(path)
 
 

@@ -46,10 +46,10 @@ import numpy as np
 
 from ..bearings import geometry
 from ..bearings.frames import load_vector
-from ..bearings.reynolds import Grid
+from ..bearings.reynolds import MIN_AXIAL, MIN_THETA, MIN_TOL, Grid
 from ..errors import InputError
 from ..units import speed as to_speed
-from .schema import ImplausibleValue, Key, check_section, check_sections, under
+from .schema import ImplausibleValue, Key, check_section, check_sections, interval, section, tables, under
 from .toml_input import apply_overrides, read_toml
 
 @dataclass(frozen=True)
@@ -84,38 +84,54 @@ GEOMETRIES: dict[str, GeometryKind] = {
 
 
 CLEARANCE_RATIO = (1e-4, 1e-2)  # plausible radial clearance / journal radius
-BEARING = {
-    "geometry": Key("string", " | ".join(GEOMETRIES), "plain"),
-    "diameter": Key("number", "journal diameter D, m", unit="m", plausible=(1e-3, 5.0)),
-    "length": Key("number", "axial length L, m", unit="m", plausible=(1e-3, 5.0)),
-    "clearance": Key("number", "radial clearance c, m", unit="m"),
-    "viscosity": Key("number", "dynamic viscosity μ, Pa·s", unit="Pa*s", plausible=(1e-4, 2.0)),
-    "arcs": Key("integer", "number of arcs (lobed, adjustable)", 2),
-    "arc_deg": Key("number", "arc of each pad, degrees", None),
-    "first_centre_deg": Key("number", "centre of the first arc, degrees from +y towards +z", None),
-    "preload": Key("number", "lobe preload m, [0, 1)", 0.0),
-    "displacement": Key("number", "static radial pad displacement d, m", 0.0, unit="m"),
-}
+ARC = "(0, 360)"
+COUNT = "[2, 10000]"
 PAD = {
-    "start_deg": Key("number", "leading edge, degrees"),
-    "arc_deg": Key("number", "arc, degrees"),
-    "preload": Key("number", "preload m", 0.0),
-    "offset": Key("number", "offset α of the bore centre line, fraction of the arc", 0.5),
-    "displacement": Key("number", "radial displacement d, m", 0.0, unit="m"),
+    "start_deg": Key("number", "leading edge, degrees from +y towards +z", required=True),
+    "arc_deg": Key("number", "arc, degrees", bounds=ARC, required=True),
+    "preload": Key("number", "preload m", 0.0, bounds="[0, 1)"),
+    "offset": Key("number", "offset α of the bore centre line, fraction of the arc", 0.5, bounds="[0, 1]"),
+    "displacement": Key("number", "radial displacement d", 0.0, unit="m"),
     "movable": Key("boolean", "moved by the pad-motion analysis", False),
 }
-LOAD = {"force": Key("list", "load vector (W_y, W_z) on the journal, N", unit="N")}
-SPEEDS = {"speed": Key("speed", "one speed, rad/s"), "start": Key("speed", "first speed, rad/s"),
-          "stop": Key("speed", "last speed, rad/s"), "count": Key("integer", "number of speeds", 50)}
-GRID = {"n_theta": Key("integer", "cells per 360°", 90), "n_axial": Key("integer", "cells over L/2", 10),
-        "tol": Key("number", "projected-SOR tolerance", 1e-10)}
-PAD_MOTION = {"amplitudes": Key("list", "d0 / c of the pad motion", [0.05, 0.10, 0.15]),
-              "omega_ex": Key("list", "pad-motion frequencies Ω_ex, rad/s", None),
-              "sommerfeld": Key("number", "operating Sommerfeld number (instead of speed)", None),
-              "speed": Key("speed", "operating speed, rad/s", None),
-              "phases": Key("integer", "pad phases per period", 32)}
-SECTIONS = {"model": {"type": Key("string", ""), "name": Key("string", "", "")}, "bearing": BEARING, "load": LOAD,
-            "speeds": SPEEDS, "grid": GRID, "pad_motion": PAD_MOTION}
+BEARING = {
+    "geometry": Key("string", "the kind of bearing", "plain", choices=tuple(GEOMETRIES)),
+    "diameter": Key("number", "journal diameter D", unit="m", plausible=(1e-3, 5.0), bounds="> 0", required=True),
+    "length": Key("number", "axial length L", unit="m", plausible=(1e-3, 5.0), bounds="> 0", required=True),
+    "clearance": Key("number", "radial (set) clearance c (< 5 % of D; plausible c/R: "
+                               f"{CLEARANCE_RATIO[0]:g} to {CLEARANCE_RATIO[1]:g})", unit="m", bounds="> 0",
+                     required=True),
+    "viscosity": Key("number", "dynamic viscosity μ", unit="Pa*s", plausible=(1e-4, 2.0), bounds="> 0",
+                     required=True),
+    "arcs": Key("integer", "number of arcs (lobed, adjustable)", 2, bounds="[1, 8]"),
+    "arc_deg": Key("number", "arc of each pad, degrees (required by "
+                             f"{' and '.join(name for name, kind in GEOMETRIES.items() if 'arc_deg' in kind.required)})",
+                   None, bounds=ARC),
+    "first_centre_deg": Key("number", "centre of the first arc, degrees from +y (up) towards +z", None),
+    "preload": Key("number", "lobe preload m", 0.0, bounds="[0, 1)"),
+    "displacement": Key("number", "static radial pad displacement d (adjustable)", 0.0, unit="m"),
+    "pad": tables("one arc of geometry = 'arcs'", PAD),
+}
+LOAD = {"force": Key("list", "load vector (W_y, W_z) on the journal (gravity: W_y < 0)", unit="N", size=2,
+                     required=True)}
+SPEEDS = {"speed": Key("speed", "one speed (instead of start/stop/count)", bounds="> 0"),
+          "start": Key("speed", "first speed", bounds="> 0"), "stop": Key("speed", "last speed (> start)"),
+          "count": Key("integer", "number of speeds", 50, bounds=COUNT)}
+GRID = {"n_theta": Key("integer", "cells per 360°", 90, bounds=f"≥ {MIN_THETA}"),
+        "n_axial": Key("integer", "cells over L/2", 10, bounds=f"≥ {MIN_AXIAL}"),
+        "tol": Key("number", "projected-SOR tolerance", 1e-10, bounds=f"[{MIN_TOL:g}, 1e-3)")}
+PAD_MOTION = {"amplitudes": Key("list", "d0 / c of the pad motion", [0.05, 0.10, 0.15], bounds="[0, 1)"),
+              "omega_ex": Key("list", "pad-motion frequencies Ω_ex", None, unit="rad/s", bounds="≥ 0"),
+              "sommerfeld": Key("number", "operating Sommerfeld number (instead of speed)", None, bounds="> 0"),
+              "speed": Key("speed", "operating speed", None),
+              "phases": Key("integer", "pad phases per period", 32, bounds="[8, 1024]")}
+SECTIONS = {"model": section("what the file is", {"type": Key("string", "file type", required=True),
+                                                  "name": Key("string", "free-text name", "")}),
+            "bearing": section("one journal bearing", BEARING),
+            "load": section("the static load", LOAD),
+            "speeds": section("the speeds to tabulate (either speed, or start/stop/count)", SPEEDS),
+            "grid": section("the Reynolds grid", GRID),
+            "pad_motion": section("d(t) = d0 sin(Ω_ex t) of the movable pads", PAD_MOTION)}
 
 
 @dataclass(frozen=True, eq=False)
@@ -143,38 +159,31 @@ def _pads(pads, section: str = "bearing") -> tuple:
     for k, data in enumerate(pads):
         path = f"{section}.pad[{k}]"
         pad = check_section(data, PAD, path)
-        for key in ("start_deg", "arc_deg"):
-            _required(pad, key, path, PAD)
-        if not pad["arc_deg"] > 0:
-            raise InputError(f"{path}.arc_deg", pad["arc_deg"], "an arc must span more than 0°")
         out.append(under(path, geometry.Pad, start=math.radians(pad["start_deg"]), extent=math.radians(pad["arc_deg"]),
                          preload=pad["preload"], offset=pad["offset"], displacement=pad["displacement"],
                          movable=pad["movable"]))
     return tuple(out)
 
 
-def build_bearing(values: dict, name: str, pads=None, path: str = "bearing") -> geometry.JournalBearing:
-    """The :class:`JournalBearing` of a checked ``[bearing]`` section and its ``[[bearing.pad]]`` tables (errors
+def build_bearing(values: dict, name: str, path: str = "bearing") -> geometry.JournalBearing:
+    """The :class:`JournalBearing` of a checked ``[bearing]`` section with its ``[[bearing.pad]]`` tables (errors
     under ``path``); the builder comes from :data:`GEOMETRIES`."""
     kind = GEOMETRIES.get(values["geometry"])
     if kind is None:
         raise InputError(f"{path}.geometry", values["geometry"], f"must be one of {', '.join(GEOMETRIES)}")
-    base = {key: _required(values, key, path, BEARING) for key in ("diameter", "length", "clearance", "viscosity")}
+    base = {key: values[key] for key in ("diameter", "length", "clearance", "viscosity")}
     ratio = base["clearance"] / (0.5 * base["diameter"]) if base["diameter"] > 0 else math.nan
     if math.isfinite(ratio) and ratio > 0 and not CLEARANCE_RATIO[0] <= ratio <= CLEARANCE_RATIO[1]:
-        warnings.warn(f"{path}.clearance = {base['clearance']!r}: implausible, clearance/radius = {ratio:.3g} is "
-                      f"outside {CLEARANCE_RATIO[0]:g} to {CLEARANCE_RATIO[1]:g} (SI units: m)", ImplausibleValue,
-                      stacklevel=2)
+        warnings.warn(f"{path}.clearance = {base['clearance']!r}: clearance/radius = {ratio:.3g} is outside the "
+                      f"plausible range {CLEARANCE_RATIO[0]:g} to {CLEARANCE_RATIO[1]:g} (SI units: m)",
+                      ImplausibleValue, stacklevel=2)
     for key in kind.required:
         _required(values, key, path, BEARING)
     arc = values["arc_deg"]
-    if arc is not None and not 0 < arc < 360:
-        raise InputError(f"{path}.arc_deg", arc, "an arc must span more than 0° and less than 360°")
     if "arcs" in kind.arguments:
-        if not (isinstance(values["arcs"], int) and 1 <= values["arcs"] <= 8):
-            raise InputError(f"{path}.arcs", values["arcs"], "must be an integer in [1, 8]")
         if arc is not None and values["arcs"] * arc >= 360:
             raise InputError(f"{path}.arc_deg", arc, f"{values['arcs']} arcs of {arc}° overlap (total ≥ 360°)")
+    pads = values["pad"]
     if kind.pads:
         return under(path, kind.builder, pads=_pads(pads, path), name=name, **base)
     if pads is not None:
@@ -187,8 +196,6 @@ def _speeds(values: dict) -> np.ndarray | None:
     if values["speed"] is not None:
         if any(values[k] is not None for k in ("start", "stop")):
             raise InputError("speeds.speed", values["speed"], "give either speed or start/stop/count")
-        if not values["speed"] > 0:
-            raise InputError("speeds.speed", values["speed"], "must be > 0 rad/s")
         return np.array([values["speed"]])
     if values["start"] is None and values["stop"] is None:
         return None
@@ -199,37 +206,20 @@ def parse_speed_range(start, stop, count, key: str) -> np.ndarray:
     """``count`` speeds from ``start`` to ``stop`` (rad/s), validated."""
     if start is None or stop is None or not 0 < start < stop or not all(map(math.isfinite, (start, stop))):
         raise InputError(f"{key}.start", start, f"need 0 < start < stop (stop = {stop}) rad/s")
-    if not isinstance(count, int) or not 2 <= count <= 10000:
-        raise InputError(f"{key}.count", count, "must be an integer in [2, 10000]")
+    if not isinstance(count, int) or count not in interval(COUNT):
+        raise InputError(f"{key}.count", count, f"must be an integer in {COUNT}")
     return np.linspace(start, stop, count)
 
 
 def parse_bearing(data: dict) -> BearingSpec:
     """Validate a parsed bearing file."""
-    source = data
-    section = data.get("bearing")
-    pads = None
-    if isinstance(section, dict) and "pad" in section:
-        section = dict(section)
-        pads = section.pop("pad")
-        data = {**data, "bearing": section}
     values = check_sections(data, SECTIONS)
     if values["model"]["type"] != "bearing":
         raise InputError("model.type", values["model"]["type"], "a bearing file has [model] type = 'bearing'")
-    bearing = build_bearing(values["bearing"], values["model"]["name"], pads)
-    load = load_vector(_required(values["load"], "force", "load", LOAD), "load.force")
+    bearing = build_bearing(values["bearing"], values["model"]["name"])
+    load = load_vector(values["load"]["force"], "load.force")
     grid = under("grid", Grid, **values["grid"])
-    motion = values["pad_motion"]
-    for key in ("amplitudes", "omega_ex"):
-        if motion[key] is not None and not all(v >= 0 and math.isfinite(v) for v in motion[key]):
-            raise InputError(f"pad_motion.{key}", motion[key], "must be finite and ≥ 0")
-    if motion["amplitudes"] and max(motion["amplitudes"]) >= 1:
-        raise InputError("pad_motion.amplitudes", motion["amplitudes"], "d0/c must be < 1")
-    if motion["sommerfeld"] is not None and not motion["sommerfeld"] > 0:
-        raise InputError("pad_motion.sommerfeld", motion["sommerfeld"], "must be > 0")
-    if not (isinstance(motion["phases"], int) and 8 <= motion["phases"] <= 1024):
-        raise InputError("pad_motion.phases", motion["phases"], "must be an integer in [8, 1024]")
-    return BearingSpec(bearing, load, _speeds(values["speeds"]), grid, motion, source)
+    return BearingSpec(bearing, load, _speeds(values["speeds"]), grid, values["pad_motion"], data)
 
 
 def load_bearing_file(path, overrides=()) -> BearingSpec:

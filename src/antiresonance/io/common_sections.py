@@ -5,36 +5,36 @@ from __future__ import annotations
 import math
 
 from ..analysis.runup import RunUp, StepControl
-from ..bearings.excitation import Excitation
+from ..bearings.excitation import WAVEFORMS, Excitation
 from ..errors import InputError
 from .model_spec import ModelSpec
-from .schema import Key, check_section, under
+from .schema import Key, check_section, section, under
 
 EXCITATION = {
-    "eps": Key("number", "stiffness modulation depth ε_K, [0, 1)", 0.0),
-    "eps_c": Key("number", "damping modulation depth ε_C, [0, 1); default = eps", None),
-    "omega_ex": Key("speed", "excitation frequency Ω_ex, rad/s (or '… rpm')", 0.0),
+    "eps": Key("number", "stiffness modulation depth ε_K", 0.0, bounds="[0, 1)"),
+    "eps_c": Key("number", "damping modulation depth ε_C; default = eps", None, bounds="[0, 1)"),
+    "omega_ex": Key("speed", "excitation frequency Ω_ex (> 0 when a depth is > 0)", 0.0, bounds="≥ 0"),
     "phase_c_deg": Key("number", "phase lead of the damping modulation, degrees", 0.0),
-    "waveform": Key("string", "sin | square | triangle | fourier", "sin"),
+    "waveform": Key("string", "unit waveform w of the modulation", "sin", choices=WAVEFORMS),
     "fourier_cos": Key("list", "cosine coefficients a_1.. of the fourier waveform", []),
     "fourier_sin": Key("list", "sine coefficients b_1.. of the fourier waveform", []),
 }
 RUNUP = {
-    "speed_start": Key("speed", "run-up start speed, rad/s", 0.0),
-    "speed_end": Key("speed", "run-up end speed, rad/s", None),
-    "acceleration": Key("number", "angular acceleration Ω̇, rad/s²", None, unit="rad/s**2"),
-    "amplitude_limit": Key("number", "orbit radius (m) at which the run stops as failed, e.g. the bearing clearance",
-                           None, unit="m"),
+    "speed_start": Key("speed", "run-up start speed", 0.0, bounds="≥ 0"),
+    "speed_end": Key("speed", "run-up end speed (> speed_start)", None, required=True),
+    "acceleration": Key("number", "angular acceleration Ω̇", None, unit="rad/s**2", bounds="> 0", required=True),
+    "amplitude_limit": Key("number", "orbit radius at which the run stops as failed, e.g. the bearing clearance",
+                           None, unit="m", bounds="> 0"),
 }
 SOLVER = {
-    "points_per_period": Key("number", "RK4 steps per period of the fastest oscillation", 16.0),
-    "stability_factor": Key("number", "h·max|λ| bound, (0, 2.5]", 2.0),
-    "step": Key("number", "fixed step in s (overrides the rule)", None, unit="s"),
+    "points_per_period": Key("number", "RK4 steps per period of the fastest oscillation", 16.0, bounds="≥ 8"),
+    "stability_factor": Key("number", "h·max|λ| bound of the step rule", 2.0, bounds="(0, 2.5]"),
+    "step": Key("number", "fixed step (overrides the rule)", None, unit="s", bounds="> 0"),
 }
-RESPONSE = {"points": Key("integer", "number of speeds for the steady response", 2001)}
+RESPONSE = {"points": Key("integer", "number of speeds for the steady response", 2001, bounds="[3, 1000000]")}
 OPERATING = {
-    "speed_min": Key("speed", "minimum operating speed, rad/s (or '… rpm'), for the API 684 separation margins"),
-    "speed_max": Key("speed", "maximum continuous speed, rad/s (or '… rpm')"),
+    "speed_min": Key("speed", "minimum operating speed, for the API 684 separation margins", bounds="≥ 0"),
+    "speed_max": Key("speed", "maximum continuous speed (≥ speed_min)", bounds="≥ 0"),
 }
 
 
@@ -54,11 +54,7 @@ def excitation_section(data) -> Excitation:
 
 
 def runup(data) -> RunUp:
-    values = check_section(data, RUNUP, "runup")
-    for key in ("speed_end", "acceleration"):
-        if values[key] is None:
-            raise InputError(f"runup.{key}", None, "required: " + RUNUP[key].help)
-    return under("runup", RunUp, **values)
+    return under("runup", RunUp, **check_section(data, RUNUP, "runup"))
 
 
 def solver(data) -> StepControl:
@@ -66,10 +62,7 @@ def solver(data) -> StepControl:
 
 
 def response_points(data) -> int:
-    points = check_section(data, RESPONSE, "response")["points"]
-    if not 3 <= points <= 10**6:
-        raise InputError("response.points", points, "must be in [3, 1000000]")
-    return points
+    return check_section(data, RESPONSE, "response")["points"]
 
 
 def operating_range(data) -> tuple[float, float] | None:
@@ -78,16 +71,21 @@ def operating_range(data) -> tuple[float, float] | None:
     if values["speed_min"] is None and values["speed_max"] is None:
         return None
     for key in ("speed_min", "speed_max"):
-        if values[key] is None or not math.isfinite(values[key]) or values[key] < 0:
-            raise InputError(f"operating.{key}", values[key], "required with [operating]: a finite speed ≥ 0")
+        if values[key] is None:
+            raise InputError(f"operating.{key}", None, "required with [operating]: " + OPERATING[key].help)
     if not values["speed_max"] >= values["speed_min"]:
         raise InputError("operating.speed_max", values["speed_max"], "must be ≥ operating.speed_min")
     return values["speed_min"], values["speed_max"]
 
 
-SHARED = {"model": {"type": Key("string", "model type"), "name": Key("string", "free-text name", "")},
-          "excitation": EXCITATION, "runup": RUNUP, "solver": SOLVER, "response": RESPONSE,
-          "operating": OPERATING}
+MODEL = {"type": Key("string", "model type, the builder of the file", required=True),
+         "name": Key("string", "free-text name", "")}
+SHARED = {"model": section("what the file is", MODEL),
+          "excitation": section("the pad-motion law of every bearing (paper eqs. 3-4)", EXCITATION),
+          "runup": section("the transient run-up: speed ramp and stop rule", RUNUP),
+          "solver": section("the run-up integrator's step rule", SOLVER),
+          "response": section("the steady unbalance response", RESPONSE),
+          "operating": section("the operating speed range (both keys, or neither)", OPERATING)}
 
 
 def model_spec(kind: str, model, data: dict, excitation=None) -> ModelSpec:

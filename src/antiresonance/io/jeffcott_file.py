@@ -26,24 +26,27 @@ from ..errors import InputError
 from ..models.jeffcott import JeffcottRotor, beam_stiffness
 from . import common_sections as common
 from .model_spec import ModelSpec
-from .schema import Key, check_sections, under
+from .schema import Key, check_sections, section, under
 
 ROTOR = {
-    "disc_mass": Key("number", "disc mass m_d, kg", unit="kg"),
-    "journal_mass": Key("number", "journal mass m_j at each end, kg", unit="kg"),
-    "shaft_stiffness": Key("number", "shaft stiffness k, N/m", unit="N/m"),
-    "omega0": Key("speed", "rigid-support natural frequency Ω0, rad/s: k = m_d Ω0²"),
-    "youngs_modulus": Key("number", "E, Pa: k = 48EI/L³ with length and diameter", unit="Pa", plausible=(1e9, 1e12)),
-    "length": Key("number", "bearing span L, m", unit="m", plausible=(1e-3, 100.0)),
-    "diameter": Key("number", "shaft diameter D, m", unit="m", plausible=(1e-3, 10.0)),
-    "unbalance_eccentricity": Key("number", "disc mass-centre offset δ, m", 0.0, unit="m"),
+    "disc_mass": Key("number", "disc mass m_d", unit="kg", bounds="> 0", required=True),
+    "journal_mass": Key("number", "journal mass m_j at each end", unit="kg", bounds="> 0", required=True),
+    "shaft_stiffness": Key("number", "shaft stiffness k (or omega0, or youngs_modulus + length + diameter)",
+                           unit="N/m", bounds="> 0"),
+    "omega0": Key("speed", "rigid-support natural frequency Ω0: k = m_d Ω0²", bounds="> 0"),
+    "youngs_modulus": Key("number", "E: k = 48EI/L³ with length and diameter", unit="Pa", plausible=(1e9, 1e12),
+                          bounds="> 0"),
+    "length": Key("number", "bearing span L", unit="m", plausible=(1e-3, 100.0), bounds="> 0"),
+    "diameter": Key("number", "shaft diameter D", unit="m", plausible=(1e-3, 10.0), bounds="> 0"),
+    "unbalance_eccentricity": Key("number", "disc mass-centre offset δ", 0.0, unit="m", bounds="≥ 0"),
 }
 BEARING = {
-    "stiffness": Key("matrix", "K of one bearing, N/m", unit="N/m"),
+    "stiffness": Key("matrix", "K of one bearing, [[yy, yz], [zy, zz]] (or stiffness_relative)", unit="N/m"),
     "stiffness_relative": Key("matrix", "K of one bearing as multiples of the shaft stiffness k"),
-    "damping": Key("matrix", "C of one bearing, N·s/m", unit="N*s/m"),
+    "damping": Key("matrix", "C of one bearing, [[yy, yz], [zy, zz]]", unit="N*s/m", required=True),
 }
-SECTIONS = {**common.SHARED, "rotor": ROTOR, "bearing": BEARING}
+SECTIONS = {**common.SHARED, "rotor": section("the rotor: disc, journals, shaft", ROTOR),
+            "bearing": section("one bearing; two identical ones support the rotor", BEARING)}
 
 
 def _shaft_stiffness(rotor: dict) -> float:
@@ -58,10 +61,6 @@ def _shaft_stiffness(rotor: dict) -> float:
     if rotor["shaft_stiffness"] is not None:
         return rotor["shaft_stiffness"]
     if rotor["omega0"] is not None:
-        if not rotor["omega0"] > 0:
-            raise InputError("rotor.omega0", rotor["omega0"], "must be > 0 rad/s")
-        if rotor["disc_mass"] is None or not rotor["disc_mass"] > 0:
-            raise InputError("rotor.disc_mass", rotor["disc_mass"], "must be finite and > 0 kg")
         stiffness = rotor["disc_mass"] * rotor["omega0"] ** 2
         if not math.isfinite(stiffness):
             raise InputError("rotor.disc_mass", rotor["disc_mass"], f"k = m_d Ω0² overflows with omega0 = "
@@ -77,8 +76,6 @@ def _bearing(bearing: dict, k: float) -> LinearBearing:
     if (bearing["stiffness"] is None) == (bearing["stiffness_relative"] is None):
         raise InputError("bearing.stiffness", bearing["stiffness"],
                          "give exactly one of stiffness (N/m) or stiffness_relative (× shaft stiffness)")
-    if bearing["damping"] is None:
-        raise InputError("bearing.damping", None, "required: C of one bearing, N·s/m")
     stiffness = (np.array(bearing["stiffness"]) if bearing["stiffness"] is not None
                  else k * np.array(bearing["stiffness_relative"]))
     key = "stiffness" if bearing["stiffness"] is not None else "stiffness_relative"
@@ -93,9 +90,6 @@ def build_jeffcott(data: dict, base: Path) -> ModelSpec:
     """The jeffcott model of a parsed file (``base``: unused, a jeffcott file names no other file)."""
     values = check_sections(data, SECTIONS)
     rotor = values["rotor"]
-    for key in ("disc_mass", "journal_mass"):
-        if rotor[key] is None:
-            raise InputError(f"rotor.{key}", None, "required: " + ROTOR[key].help)
     k = _shaft_stiffness(rotor)
     model = under("rotor", JeffcottRotor, disc_mass=rotor["disc_mass"], journal_mass=rotor["journal_mass"],
                   shaft_stiffness=k, bearing=_bearing(values["bearing"], k),

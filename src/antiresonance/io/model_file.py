@@ -12,7 +12,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from ..errors import InputError
-from .common_sections import SHARED
+from .common_sections import MODEL
 from .model_spec import ModelSpec
 from .model_types import BUILDERS
 from .schema import check_section
@@ -21,7 +21,7 @@ from .toml_input import apply_overrides, read_toml
 
 def build(data: dict, base: str | Path = ".") -> ModelSpec:
     """Validate a parsed model file and build its model; files it names are relative to ``base``."""
-    model = check_section(data.get("model"), SHARED["model"], "model")
+    model = check_section(data.get("model"), MODEL, "model")
     kind = model["type"]
     if kind not in BUILDERS:
         raise InputError("model.type", kind, f"must be one of {', '.join(sorted(BUILDERS))}")

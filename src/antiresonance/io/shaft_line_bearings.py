@@ -39,7 +39,6 @@ same Ω_ex.
 
 from __future__ import annotations
 
-import math
 from dataclasses import replace
 from pathlib import Path
 
@@ -53,49 +52,36 @@ from ..errors import InputError
 from . import bearing_file
 from .bearing_cache import cached_table
 from .bearing_table import read_bearing_table
+from .common_sections import EXCITATION
 from .schema import Key, check_section, under
 
 SOURCES = ("coefficients", "stiffness", "table", "geometry")
+SPEEDS = {"start": Key("speed", "first speed (default: the run's start, or stop/200 on a run from rest)",
+                       bounds="> 0"),
+          "stop": Key("speed", "last speed (default: the run's end)", bounds="> 0"),
+          "count": Key("integer", "number of speeds", 50, bounds=bearing_file.COUNT)}
 BEARING = {
-    "station": Key("string", "station name"),
-    "name": Key("string", "bearing name", ""),
-    "coefficients": Key("table", "rows [Ω rad/s, kyy, kyz, kzy, kzz (N/m), cyy, cyz, czy, czz (N·s/m)]"),
-    "stiffness": Key("matrix", "constant K, N/m, [[yy, yz], [zy, zz]]", unit="N/m"),
-    "damping": Key("matrix", "constant C, N·s/m, [[yy, yz], [zy, zz]]", unit="N*s/m"),
-    "table": Key("string", "bearing table file (.nc or .csv), relative to the model file"),
-    "geometry": Key("geometry", "bearing file (.toml) or inline [bearing] table of a Reynolds geometry"),
-    "load": Key("list", "static load (W_y, W_z) on the journal, N (geometry)", unit="N"),
-    "speeds": Key("section", "speeds of a geometry's table: start, stop (rad/s), count"),
-    "grid": Key("section", "Reynolds grid of a geometry: n_theta, n_axial, tol"),
-    "extrapolate": Key("string", "outside a table's speeds: error | hold"),
-    "excitation": Key("section", "this bearing's excitation (keys of [excitation]; default the model's)"),
+    "station": Key("string", "station name", required=True),
+    "name": Key("string", "bearing name (default: the table's, else the station's)", ""),
+    "coefficients": Key("rows", "rows [Ω rad/s, kyy, kyz, kzy, kzz (N/m), cyy, cyz, czy, czz (N·s/m)]", size=9,
+                        bounds="≥ 0"),
+    "stiffness": Key("matrix", "constant K, [[yy, yz], [zy, zz]] (with damping)", unit="N/m"),
+    "damping": Key("matrix", "constant C, [[yy, yz], [zy, zz]] (with stiffness)", unit="N*s/m"),
+    "table": Key("string", "bearing table file (.nc or .csv, as `antiresonance bearing --out` writes it), "
+                           "relative to the model file"),
+    "geometry": Key("geometry", "a Reynolds geometry solved when the model is loaded (cached): a bearing file "
+                                "(.toml) or an inline table of its [bearing] keys", keys=bearing_file.BEARING),
+    "load": Key("list", "static load (W_y, W_z) on the journal (geometry; default the bearing file's [load])",
+                unit="N", size=2),
+    "speeds": Key("section", "speeds of a geometry's table", keys=SPEEDS),
+    "grid": Key("section", "Reynolds grid of a geometry (default the bearing file's [grid])", keys=bearing_file.GRID),
+    "extrapolate": Key("string", "outside a table's speeds: an error, or hold the end values (default error; "
+                                 "hold for a geometry)", choices=EXTRAPOLATION),
+    "excitation": Key("section", "this bearing's own pad motion; every moving bearing moves at the same Ω_ex",
+                      keys=EXCITATION, defaults_from="excitation"),
 }
-SPEEDS = {"start": Key("speed", "first speed, rad/s", None), "stop": Key("speed", "last speed, rad/s", None),
-          "count": Key("integer", "number of speeds", 50)}
 GEOMETRY_ONLY = ("load", "speeds", "grid")
 LOW_SPEED_FRACTION = 1 / 200  # default first speed of a geometry's table on a run from rest, × its last speed
-
-
-def _plain_values(item: dict, path: str) -> dict:
-    """Typed values of the keys that :func:`check_section` knows (numbers, strings, matrices, lists)."""
-    simple = {key: spec for key, spec in BEARING.items() if spec.kind not in ("table", "geometry", "section")}
-    values = check_section({key: v for key, v in item.items() if key in simple}, simple, path)
-    unknown = sorted(set(item) - set(BEARING))
-    if unknown:
-        raise InputError(f"{path}.{unknown[0]}", item[unknown[0]],
-                         f"unknown key; allowed keys in [[bearing]]: {', '.join(sorted(BEARING))}")
-    for key in ("speeds", "grid", "excitation"):
-        if key in item and not isinstance(item[key], dict):
-            raise InputError(f"{path}.{key}", item[key], "must be a table of keys")
-    return values
-
-
-def _rows(value, path: str) -> list:
-    if (not isinstance(value, list) or not value
-            or not all(isinstance(r, list) and all(isinstance(v, (int, float)) and not isinstance(v, bool)
-                                                   and math.isfinite(v) for v in r) for r in value)):
-        raise InputError(f"{path}.coefficients", value, "required: " + BEARING["coefficients"].help)
-    return value
 
 
 def _geometry(item: dict, values: dict, path: str, base: Path, run: tuple[float, float]) -> SpeedTable:
@@ -108,14 +94,9 @@ def _geometry(item: dict, values: dict, path: str, base: Path, run: tuple[float,
         except InputError as error:
             raise InputError(key, given, f"{error.key} = {error.value!r}: {error.allowed}") from None
         geometry, load, grid = spec.bearing, spec.load, spec.grid
-    elif isinstance(given, dict):
-        section = dict(given)
-        pads = section.pop("pad", None)
-        geometry = bearing_file.build_bearing(check_section(section, bearing_file.BEARING, key),
-                                              values["name"], pads, key)
-        load, grid = None, Grid()
     else:
-        raise InputError(key, given, "must be a bearing file name (.toml) or an inline table of its [bearing] keys")
+        geometry = bearing_file.build_bearing(check_section(given, bearing_file.BEARING, key), values["name"], key)
+        load, grid = None, Grid()
     if values["load"] is not None:
         load = values["load"]
     if load is None:
@@ -149,8 +130,6 @@ def _source(item: dict, values: dict, path: str, base: Path, run: tuple[float, f
     for key in GEOMETRY_ONLY:
         if key in item and source != "geometry":
             raise InputError(f"{path}.{key}", item[key], "only for a geometry bearing")
-    if values["extrapolate"] is not None and values["extrapolate"] not in EXTRAPOLATION:
-        raise InputError(f"{path}.extrapolate", values["extrapolate"], f"must be one of {', '.join(EXTRAPOLATION)}")
     name = values["name"] or values["station"]
     if source == "stiffness":
         if values["stiffness"] is None or values["damping"] is None:
@@ -160,7 +139,7 @@ def _source(item: dict, values: dict, path: str, base: Path, run: tuple[float, f
             raise InputError(f"{path}.extrapolate", values["extrapolate"], "a constant bearing holds at every speed")
         return source, LinearBearing(np.array(values["stiffness"]), np.array(values["damping"]), name)
     if source == "coefficients":
-        return source, under(path, SpeedTable.from_rows, rows=_rows(item["coefficients"], path), name=name,
+        return source, under(path, SpeedTable.from_rows, rows=values["coefficients"], name=name,
                              extrapolate=values["extrapolate"] or "error")
     if source == "table":
         table = read_bearing_table(base / values["table"], values["extrapolate"] or "error", f"{path}.table")
@@ -183,16 +162,12 @@ def station_bearings(data: dict, base: Path, run: tuple[float, float], nominal: 
     """(station, bearing, own excitation section or None) of each ``[[bearing]]`` of ``data`` (files relative
     to ``base``), checked against the run's speeds ``run`` = (start, end) and ``nominal`` (rad/s).  An own
     excitation section is the bearing's ``[bearing.excitation]`` over the model's ``[excitation]``."""
-    items = data.get("bearing", [])
-    if not isinstance(items, list) or not all(isinstance(item, dict) for item in items):
-        raise InputError("bearing", items, "must be an array of tables [[bearing]]")
+    items = data.get("bearing") or []
     default = data.get("excitation") if isinstance(data.get("excitation"), dict) else {}
     out = []
     for k, item in enumerate(items):
         path = f"bearing[{k}]"
-        values = _plain_values(item, path)
-        if values["station"] is None:
-            raise InputError(f"{path}.station", None, "required: " + BEARING["station"].help)
+        values = check_section(item, BEARING, path)
         source, bearing = _source(item, values, path, base, run)
         _check_range(bearing, f"{path}.{source}", run, nominal)
         out.append((values["station"], bearing, {**default, **item["excitation"]} if "excitation" in item else None))

@@ -58,80 +58,78 @@ from ..models.shaft_line import AddedMass, Segment, ShaftLine, StationBearing, U
 from . import common_sections as common
 from .model_spec import ModelSpec
 from .shaft_line_bearings import BEARING, station_bearings
-from .schema import Key, check_section, check_sections, under
+from .schema import Key, check_section, check_sections, section, tables, under
 
+POISSON = "(-1, 0.5)"
 ROTOR = {
     "start": Key("string", "name of the left-end station", "end_left"),
     "material": Key("string", "material of every segment (instead of E, ρ, ν): a built-in or [materials.NAME]"),
-    "youngs_modulus": Key("number", "default E of the segments, Pa", 2.1e11, "Pa", (1e9, 1e12)),
-    "density": Key("number", "default ρ of the segments, kg/m³", 7850.0, "kg/m**3", (500.0, 25000.0)),
-    "poisson_ratio": Key("number", "default ν of the segments, (-1, 0.5)", 0.3),
+    "youngs_modulus": Key("number", "default E of the segments", 2.1e11, "Pa", (1e9, 1e12), bounds="> 0"),
+    "density": Key("number", "default ρ of the segments", 7850.0, "kg/m**3", (500.0, 25000.0), bounds="≥ 0"),
+    "poisson_ratio": Key("number", "default ν of the segments (shear modulus G = E / 2(1 + ν))", 0.3,
+                         bounds=POISSON),
     "shear_deformation": Key("boolean", "Timoshenko segments (shear deformation)", False),
     "gyroscopic": Key("boolean", "include the gyroscopic moments", True),
-    "gravity": Key("number", "g, m/s² (0: off), for the static deflection", 0.0, "m/s**2"),
-    "nominal_speed": Key("speed", "speed of the assembled system (modes), rad/s", 0.0),
+    "gravity": Key("number", "g (0: off), for the static deflection", 0.0, "m/s**2", bounds="≥ 0"),
+    "nominal_speed": Key("speed", "speed of the assembled system (modes)", 0.0, bounds="≥ 0"),
 }
 SEGMENT = {
-    "length": Key("number", "segment length, m", unit="m", plausible=(1e-4, 100.0)),
-    "outer_diameter": Key("number", "outer diameter, m", unit="m", plausible=(1e-3, 10.0)),
-    "inner_diameter": Key("number", "inner diameter, m", 0.0, "m", (1e-3, 10.0)),
-    "youngs_modulus": Key("number", "E, Pa (default rotor.youngs_modulus)", unit="Pa", plausible=(1e9, 1e12)),
-    "density": Key("number", "ρ, kg/m³ (default rotor.density)", unit="kg/m**3", plausible=(500.0, 25000.0)),
-    "poisson_ratio": Key("number", "ν (default rotor.poisson_ratio)"),
-    "shear_coefficient": Key("number", "Timoshenko κ, (0, 1] (default Cowper's for a hollow circle)"),
+    "length": Key("number", "segment length", unit="m", plausible=(1e-4, 100.0), bounds="> 0", required=True),
+    "outer_diameter": Key("number", "outer diameter", unit="m", plausible=(1e-3, 10.0), bounds="> 0",
+                          required=True),
+    "inner_diameter": Key("number", "inner diameter (0: solid; < outer_diameter)", 0.0, "m", (1e-3, 10.0),
+                          bounds="≥ 0"),
+    "youngs_modulus": Key("number", "E (default rotor.youngs_modulus)", unit="Pa", plausible=(1e9, 1e12),
+                          bounds="> 0"),
+    "density": Key("number", "ρ (default rotor.density)", unit="kg/m**3", plausible=(500.0, 25000.0), bounds="≥ 0"),
+    "poisson_ratio": Key("number", "ν (default rotor.poisson_ratio)", bounds=POISSON),
+    "shear_coefficient": Key("number", "Timoshenko κ (default Cowper's for a hollow circle)", bounds="(0, 1]"),
     "material": Key("string", "material (instead of E, ρ, ν; default the rotor's)"),
-    "divisions": Key("integer", "number of equal sub-segments", 1),
-    "end": Key("string", "name of the station at the right end", ""),
+    "divisions": Key("integer", "number of equal sub-segments (unnamed interior stations)", 1, bounds="≥ 1"),
+    "end": Key("string", "name of the station at the right end (named stations are outputs)", ""),
 }
-ADDED_MASS = {"station": Key("string", "station name"), "mass": Key("number", "kg", unit="kg"),
-              "polar": Key("number", "polar moment of inertia, kg·m²", 0.0, "kg*m**2"),
-              "diametral": Key("number", "diametral moment of inertia, kg·m²", 0.0, "kg*m**2")}
-UNBALANCE = {"station": Key("string", "station name"), "magnitude": Key("number", "kg·m", unit="kg*m"),
+ADDED_MASS = {"station": Key("string", "station name", required=True),
+              "mass": Key("number", "mass", unit="kg", bounds="≥ 0", required=True),
+              "polar": Key("number", "polar moment of inertia", 0.0, "kg*m**2", bounds="≥ 0"),
+              "diametral": Key("number", "diametral moment of inertia", 0.0, "kg*m**2", bounds="≥ 0")}
+UNBALANCE = {"station": Key("string", "station name", required=True),
+             "magnitude": Key("number", "unbalance m·e", unit="kg*m", bounds="≥ 0", required=True),
              "phase_deg": Key("number", "angular position at φ = 0, degrees", 0.0)}
-MATERIAL = {"youngs_modulus": Key("number", "E, Pa", None, "Pa", (1e9, 1e12)),
-            "density": Key("number", "ρ, kg/m³", None, "kg/m**3", (500.0, 25000.0)),
-            "poisson_ratio": Key("number", "ν, (-1, 0.5)", 0.3)}
+MATERIAL = {"youngs_modulus": Key("number", "E", None, "Pa", (1e9, 1e12), bounds="> 0", required=True),
+            "density": Key("number", "ρ", None, "kg/m**3", (500.0, 25000.0), bounds="> 0", required=True),
+            "poisson_ratio": Key("number", "ν", 0.3, bounds=POISSON)}
 MATERIAL_KEYS = tuple(MATERIAL)
-DISK = {"station": Key("string", "station name"),
-        "outer_diameter": Key("number", "outer diameter D, m", unit="m", plausible=(1e-3, 10.0)),
-        "inner_diameter": Key("number", "bore d, m", 0.0, "m"),
-        "width": Key("number", "axial width w, m", unit="m", plausible=(1e-4, 10.0)),
+DISK = {"station": Key("string", "station name", required=True),
+        "outer_diameter": Key("number", "outer diameter D", unit="m", plausible=(1e-3, 10.0), bounds="> 0",
+                              required=True),
+        "inner_diameter": Key("number", "bore d (< outer_diameter)", 0.0, "m", bounds="≥ 0"),
+        "width": Key("number", "axial width w", unit="m", plausible=(1e-4, 10.0), bounds="> 0", required=True),
         "material": Key("string", "material (default the rotor's)"),
-        "density": Key("number", "ρ, kg/m³ (instead of a material)", None, "kg/m**3", (500.0, 25000.0))}
-OPTIONAL_SEGMENT = ("youngs_modulus", "density", "poisson_ratio", "shear_coefficient", "material")  # defaulted
-TABLES = {"segment": SEGMENT, "added_mass": ADDED_MASS, "disk": DISK, "bearing": BEARING,
-          "unbalance": UNBALANCE}  # [[name]]
-SECTIONS = {**common.SHARED, "rotor": ROTOR}
+        "density": Key("number", "ρ (instead of a material)", None, "kg/m**3", (500.0, 25000.0), bounds="> 0")}
+SECTIONS = {**common.SHARED, "rotor": section("the shaft line's defaults and options", ROTOR),
+            "segment": tables("a uniform shaft segment joining the previous station to the station named `end`",
+                              SEGMENT, required=True),
+            "materials": Key("named", "own materials beside the built-in ones (steel, stainless_steel, cast_iron, "
+                                      "aluminium, titanium), named by any material key", keys=MATERIAL),
+            "disk": tables("a rigid disk from its geometry (m, Ip, Id)", DISK),
+            "added_mass": tables("a rigid mass at a station", ADDED_MASS),
+            "bearing": tables("a bearing at a station: exactly one of stiffness + damping, table, coefficients, "
+                              "geometry (a rotor on no bearings has rigid-body modes and no critical speeds)",
+                              BEARING, required=True),
+            "unbalance": tables("an unbalance at a station", UNBALANCE)}
 
 
-def _rows(data, name: str, keys: dict) -> list[dict]:
+def _rows(data, name: str) -> list[dict]:
     """Validate an array of tables ``[[name]]``."""
-    items = data.get(name, [])
-    if not isinstance(items, list) or not all(isinstance(item, dict) for item in items):
-        raise InputError(name, items, f"must be an array of tables [[{name}]]")
-    out = []
-    for k, item in enumerate(items):
-        path = f"{name}[{k}]"
-        values = check_section(item, keys, path)
-        for key, spec in keys.items():
-            if values[key] is None and spec.default is None and key not in OPTIONAL_SEGMENT:
-                raise InputError(f"{path}.{key}", None, "required: " + spec.help)
-        out.append(values)
-    return out
+    keys = SECTIONS[name].keys
+    return [check_section(item, keys, f"{name}[{k}]") for k, item in enumerate(data.get(name) or [])]
 
 
 def materials(data: dict) -> dict[str, Material]:
-    """The built-in materials and the file's ``[materials.NAME]`` tables (E and ρ required, ν default 0.3)."""
-    user = data.get("materials", {})
-    if not isinstance(user, dict) or not all(isinstance(v, dict) for v in user.values()):
-        raise InputError("materials", user, "must be tables [materials.NAME] with youngs_modulus, density, "
-                                            "poisson_ratio")
+    """The built-in materials and the ``[materials.NAME]`` tables of a checked file (:func:`check_sections`)."""
     out = dict(MATERIALS)
-    for name, table in user.items():
+    for name, table in (data.get("materials") or {}).items():
         values = check_section(table, MATERIAL, f"materials.{name}")
-        for key in ("youngs_modulus", "density"):
-            if values[key] is None:
-                raise InputError(f"materials.{name}.{key}", None, "required: " + MATERIAL[key].help)
         out[name] = under(f"materials.{name}", Material, name=name, **values)
     return out
 
@@ -175,28 +173,13 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
     """The :class:`ShaftLine` of a parsed model file (sections ``rotor``, ``segment``, ``added_mass``,
     ``bearing``, ``unbalance``); files it names are relative to ``base``; ``run`` (rad/s, default the file's
     ``[runup]``) is the speed range every bearing must cover."""
-    rotor = check_section(data.get("rotor"), ROTOR, "rotor")
-    segment_rows = _rows(data, "segment", SEGMENT)
-    if not segment_rows:
-        raise InputError("segment", None, "required: at least one [[segment]]")
-    for key, low, unit in (("youngs_modulus", 0.0, "Pa"), ("density", None, "kg/m³"), ("gravity", None, "m/s²"),
-                           ("nominal_speed", None, "rad/s")):
-        value = rotor[key]
-        if value is not None and not (value > low if low is not None else value >= 0):
-            raise InputError(f"rotor.{key}", value, f"must be {'>' if low is not None else '≥'} 0 {unit}")
-    if rotor["poisson_ratio"] is not None and not -1 < rotor["poisson_ratio"] < 0.5:
-        raise InputError("rotor.poisson_ratio", rotor["poisson_ratio"], "must be in (-1, 0.5)")
-    for k, row in enumerate(data.get("bearing") or []):
-        for line in (row.get("coefficients") or []) if isinstance(row, dict) else []:
-            if isinstance(line, list) and len(line) == 9 and isinstance(line[0], (int, float)) and line[0] < 0:
-                raise InputError(f"bearing[{k}].coefficients", line, "the speed (first number of a row) must be "
-                                                                     "≥ 0 rad/s")
+    layout = check_sections(data, SECTIONS)
+    rotor = layout["rotor"]
+    segment_rows = _rows(data, "segment")
     known = materials(data)
     shaft = _elastic(data.get("rotor") or {}, rotor, rotor, known, "rotor")
     segments, names, divisions = [], [rotor["start"]], []
     for k, row in enumerate(segment_rows):
-        if not row["divisions"] >= 1:
-            raise InputError(f"segment[{k}].divisions", row["divisions"], "must be an integer ≥ 1")
         elastic = _elastic(data["segment"][k], row, shaft, known, f"segment[{k}]")
         segments.append(under(f"segment[{k}]", Segment, length=row["length"], outer_diameter=row["outer_diameter"],
                               inner_diameter=row["inner_diameter"], **elastic,
@@ -204,21 +187,18 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
         names.append(row["end"])
         divisions.append(row["divisions"])
     segments, names = under("segment", discretise, segments=segments, names=names, divisions=divisions)
-    added = [under(f"added_mass[{k}]", AddedMass, **row) for k, row in enumerate(_rows(data, "added_mass", ADDED_MASS))]
+    added = [under(f"added_mass[{k}]", AddedMass, **row) for k, row in enumerate(_rows(data, "added_mass"))]
     added += [_disk(data["disk"][k], row, shaft["density"], known, f"disk[{k}]")
-              for k, row in enumerate(_rows(data, "disk", DISK))]
+              for k, row in enumerate(_rows(data, "disk"))]
     if run is None:
         runup = common.runup(data.get("runup"))
         run = (runup.speed_start, runup.speed_end)
     bearings = tuple(under(f"bearing[{k}]", _station_bearing, station=station, bearing=bearing, own=own)
                      for k, (station, bearing, own) in enumerate(station_bearings(data, base, run,
                                                                                    rotor["nominal_speed"])))
-    if not bearings:
-        raise InputError("bearing", None, "required: at least one [[bearing]] (a rotor on no bearings has "
-                                          "rigid-body modes and no critical speeds)")
     unbalances = [under(f"unbalance[{k}]", Unbalance, station=row["station"], magnitude=row["magnitude"],
                         phase=math.radians(row["phase_deg"]))
-                  for k, row in enumerate(_rows(data, "unbalance", UNBALANCE))]
+                  for k, row in enumerate(_rows(data, "unbalance"))]
     return ShaftLine(segments=segments, station_names=names, added_masses=tuple(added),
                      bearings=bearings, unbalances=tuple(unbalances), gyroscopic=rotor["gyroscopic"],
                      gravity=rotor["gravity"], nominal_speed=rotor["nominal_speed"],
@@ -228,7 +208,6 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
 def build_shaft_line(data: dict, base: Path) -> ModelSpec:
     """The shaft-line model of a parsed file; a bearing with its own ``[bearing.excitation]`` makes the run's
     law a :class:`~antiresonance.bearings.periodic.BearingExcitations`."""
-    check_sections({k: v for k, v in data.items() if k not in TABLES and k != "materials"}, SECTIONS)
     model = shaft_line(data, base)
     default = common.excitation_section(data.get("excitation"))
     if not any(b.excitation is not None for b in model.bearings):
