@@ -2,7 +2,9 @@
 
 Exit status: 0 success, 1 the analysis ran but found the system unstable, 2 bad input (one line on stderr
 naming the key, the value and the allowed range; no traceback), 130 interrupted (Ctrl-C or SIGTERM, one line),
-141 the output pipe was closed (``| head``, one line).
+141 the output pipe was closed (``| head``, one line).  A value accepted but probably not meant (an
+:class:`~antiresonance.errors.InputWarning`, e.g. an implausible modulus) is one line
+``antiresonance: warning: KEY = VALUE: …`` on stderr.
 """
 
 from __future__ import annotations
@@ -12,10 +14,12 @@ import importlib
 import os
 import signal
 import sys
+import warnings
 
 from .commands import COMMANDS
 
 PREFIX = "antiresonance: error: "
+WARNING = "antiresonance: warning: "
 
 
 class OneLineParser(argparse.ArgumentParser):
@@ -62,7 +66,9 @@ def main(argv: list[str] | None = None) -> int:
 
     previous = _install(signal.SIGTERM, _terminate)
     try:
-        return args.handler(args)
+        with warnings.catch_warnings():
+            warnings.showwarning = _one_line_warning(warnings.showwarning)
+            return args.handler(args)
     except InputError as error:
         print(f"{PREFIX}{error}", file=sys.stderr)
         return 2
@@ -84,6 +90,20 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     finally:
         _install(signal.SIGTERM, previous)
+
+
+def _one_line_warning(show):
+    """A ``warnings.showwarning`` that prints an input warning as one line, ``antiresonance: warning: …``, on
+    stderr, and leaves any other warning to ``show``."""
+    from .errors import InputWarning
+
+    def showwarning(message, category, filename, lineno, file=None, line=None):
+        if issubclass(category, InputWarning):
+            print(f"{WARNING}{message}", file=sys.stderr)
+        else:
+            show(message, category, filename, lineno, file, line)
+
+    return showwarning
 
 
 def _install(signum, handler):

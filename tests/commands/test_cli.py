@@ -83,6 +83,20 @@ def test_bad_input_exits_2_with_one_line(tmp_path):
     assert process.returncode == 2 and "file not found" in process.stderr
 
 
+def test_an_implausible_value_is_one_warning_line_and_the_run_goes_on():
+    """Issue 11: an :class:`ImplausibleValue` prints as ``antiresonance: warning: KEY = VALUE: …`` on one line of
+    stderr (not a Python ``warnings`` line with its file, line number and source), once per key."""
+    turbine = EXAMPLE.parent / "turbine.toml"
+    process = cli("modes", str(turbine), "--set", "rotor.density=100.0", "--set", "segment[0].length=300.0",
+                  "--json")
+    assert process.stderr.splitlines() == [
+        "antiresonance: warning: rotor.density = 100.0: outside the plausible range 500 to 25000 kg/m³ (SI units; "
+        "give a unit as a string, e.g. '7.85 g/cm^3')",
+        "antiresonance: warning: segment[0].length = 300.0: outside the plausible range 0.0001 to 100 m (SI units; "
+        "give a unit as a string, e.g. '50 mm')"]
+    assert json.loads(process.stdout)["eigenvalues"]
+
+
 def test_unstable_runup_exits_1_with_message():
     process = cli("runup", str(EXAMPLE), "--json", "--no-progress",
                   "--set", "bearing.stiffness_relative=[[1.5, 6.0], [-6.0, 1.5]]",
