@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import tomli_w
 
 from antiresonance.errors import InputError
 from antiresonance.io.model_file import build
@@ -82,3 +83,30 @@ def test_convert_cli_writes_a_model_that_loads(tmp_path):
                              capture_output=True, text=True)
     assert process.returncode == 0, process.stderr
     assert "eigenvalues" in process.stdout
+
+
+def test_a_converted_speed_table_holds_its_end_values_so_the_model_loads(ross_data, tmp_path):
+    """ROSS tables rarely start at rest (the run-up here does) and ``--speed-end`` may pass their last speed: a
+    speed-dependent bearing is written with ``extrapolate = "hold"`` (issue 11), a constant one without it."""
+    data = tomllib.loads(FIXTURE.read_text())
+    for name in ("BearingElement_Bearing 0", "BearingElement_Bearing 1"):
+        data[name]["frequency"] = [100.0, 500.0, 1000.0]
+    converted = shaft_line_data(data, 2, speed_end=1500.0)
+    assert [bearing["extrapolate"] for bearing in converted["bearing"]] == ["hold", "hold"]
+    bearing = build(converted).model.bearings[0]
+    np.testing.assert_array_equal(bearing.at(0.0)[0], bearing.at(100.0)[0])
+    np.testing.assert_array_equal(bearing.at(1500.0)[0], bearing.at(1000.0)[0])
+    constant = tomllib.loads(FIXTURE.read_text())
+    for name in ("BearingElement_Bearing 0", "BearingElement_Bearing 1"):
+        table = constant[name]
+        for key in ("kxx", "kxy", "kyx", "kyy", "cxx", "cxy", "cyx", "cyy"):
+            table[key] = np.ravel(table[key])[0] if key in table else 0.0
+        table.pop("frequency")
+    assert all("extrapolate" not in bearing for bearing in shaft_line_data(constant, 2)["bearing"])
+    path = tmp_path / "ross.toml"
+    path.write_text(tomli_w.dumps(data))
+    out = tmp_path / "converted.toml"
+    process = subprocess.run([sys.executable, "-m", "antiresonance.cli", "convert", str(path), "--out", str(out),
+                              "--divisions", "2", "--speed-end", "1500"], capture_output=True, text=True)
+    assert process.returncode == 0, process.stderr
+    assert tomllib.loads(out.read_text())["bearing"][0]["extrapolate"] == "hold"

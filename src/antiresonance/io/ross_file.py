@@ -21,7 +21,9 @@ A bearing's coefficients therefore map as
 (likewise C), the mapping of ``tests/validation/test_bearing_ross.py``.
 
 Bearing tables are interpolated linearly here (ROSS 3.x says ``interpolation = "pchip"``): the coefficients
-agree at the table's speeds, and between them where the table is fine enough.
+agree at the table's speeds, and between them where the table is fine enough.  A speed-dependent bearing is
+written with ``extrapolate = "hold"``: outside its table's speeds (a run-up from rest below the first, a
+``--speed-end`` above the last) it holds the end values instead of refusing the run.
 
 Not converted (an error names the element): proportional damping (``alpha``, ``beta``,
 ``default_damping_ratio`` ≠ 0), elements other than these three, bearings linked to a support
@@ -45,6 +47,7 @@ from ..models.shaft_line import ShaftLine
 
 ELEMENT_TYPES = ("ShaftElement", "DiskElement", "BearingElement")
 BEARING_KEYS = ("kyy", "kyz", "kzy", "kzz", "cyy", "cyz", "czy", "czz")  # our row order after the speed
+HOLD = "hold"  # a converted speed table holds its end values outside its speeds (the run-up starts from rest)
 
 
 def read_ross_file(path: str | Path) -> dict:
@@ -147,7 +150,8 @@ def _bearing(name: str, table: dict, n_nodes: int) -> dict:
     ours = {"kyy": ross["kyy"], "kyz": -ross["kyx"], "kzy": -ross["kxy"], "kzz": ross["kxx"],
             "cyy": ross["cyy"], "cyz": -ross["cyx"], "czy": -ross["cxy"], "czz": ross["cxx"]}
     rows = [[float(speeds[j])] + [float(ours[key][j]) for key in BEARING_KEYS] for j in range(count)]
-    return {"station": f"node{node}", "name": str(table.get("tag", name)), "coefficients": rows}
+    out = {"station": f"node{node}", "name": str(table.get("tag", name)), "coefficients": rows}
+    return {**out, "extrapolate": HOLD} if count > 1 else out
 
 
 def _no_proportional_damping(data: dict) -> None:
