@@ -9,6 +9,7 @@ import math
 import tomllib
 from pathlib import Path
 
+import jsonschema  # the test extra
 import pytest
 
 from antiresonance.errors import InputError
@@ -17,8 +18,6 @@ from antiresonance.io.json_schema import COMMAND, LAYOUTS, json_schema, markdown
 from antiresonance.io.model_file import build
 from antiresonance.io.schema import Key, interval
 from conftest import ROOT
-
-jsonschema = pytest.importorskip("jsonschema")  # the test extra
 
 SHIPPED = sorted([*ROOT.glob("examples/*.toml"), *(ROOT / "src" / "antiresonance" / "data").glob("*.toml")])
 EXAMPLES = {"jeffcott": ROOT / "examples" / "jeffcott.toml", "shaft_line": ROOT / "examples" / "turbine.toml",
