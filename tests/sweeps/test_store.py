@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import multiprocessing
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -97,3 +98,40 @@ def test_refused_resume_names_the_setting(tmp_path):
     written(path)
     with pytest.raises(InputError, match=r"other settings \(speed: stored 300.0, now 350.0\)"):
         store(path, {"kind": "floquet", "speed": 350.0})
+
+
+def test_the_same_model_built_again_resumes_and_a_changed_one_is_named(tmp_path):
+    """The key hashes the model's canonical form (not its pickle): a rotor built anew resumes the store, one
+    with another disc mass is refused naming that field."""
+    from antiresonance.bearings.linear import LinearBearing
+    from antiresonance.models.jeffcott import JeffcottRotor
+
+    def rotor(disc_mass=5000.0):
+        return JeffcottRotor(disc_mass, 500.0, 2.88e8, LinearBearing(np.diag([4e8, 5e8]), np.diag([2e4, 3e4])))
+
+    path = tmp_path / "map.nc"
+    with store(path, {"kind": "floquet", "model": rotor()}) as s:
+        s.record((0, slice(None)), {"decay_rate": np.array([-1.0, -2.0])})
+        s.flush()
+    with store(path, {"kind": "floquet", "model": rotor()}) as again:
+        assert again.done.sum() == 2 and again.notes == []
+        assert again.dataset.attrs["sweep_key_format"] == 2
+    with pytest.raises(InputError, match=r"other settings \(model\.disc_mass: stored 5000\.0, now 5100\.0\)"):
+        store(path, {"kind": "floquet", "model": rotor(5100.0)})
+    with pytest.raises(InputError, match=r"other settings \(model\.bearing\.damping: stored "
+                                         r"\[\[20000\.0,0\.0\],\[0\.0,30000\.0\]\], now "):
+        store(path, {"kind": "floquet", "model": replace(rotor(), bearing=LinearBearing(np.diag([4e8, 5e8]),
+                                                                                         np.diag([2e4, 4e4])))})
+
+
+def test_a_store_of_the_pickle_key_without_legacy_check_is_refused(tmp_path):
+    path = tmp_path / "map.nc"
+    written(path)
+    with xr.open_dataset(path) as data:
+        older = data.load()
+    del older.attrs["sweep_key_format"]
+    older.attrs["sweep_key"] = "0" * 64
+    older.to_netcdf(path, engine="netcdf4")
+    with pytest.raises(InputError, match="older antiresonance whose resume key hashed the pickled model, which "
+                                         "cannot be checked here"):
+        store(path)

@@ -1,5 +1,6 @@
 """Dask sweeps: a real LocalCluster (2 workers), incremental store, resume without recomputation."""
 
+import re
 from dataclasses import replace
 
 import numpy as np
@@ -94,34 +95,89 @@ def test_existing_scheduler_by_address(client, jeffcott, tmp_path):
     assert result.to_dict()["values"]["decay_rate"][0][1] == pytest.approx(local.values["decay_rate"][0, 1])
 
 
-@pytest.mark.parametrize("store, arguments", [
-    ("map_floquet_v1.nc", ["--mode", "2"]),
-    ("map_runup_v1.nc", ["--kind", "runup", "--output", "disc_y", "--operating-max", "260",
-                         "--set", "runup.speed_start=200.0", "--set", "runup.speed_end=270.0",
-                         "--set", "runup.acceleration=50.0"]),
-])
-@pytest.mark.xfail(strict=True, reason="known regression: the resume key hashes the pickled model, and the bearing "
-                                       "seam changed how a JeffcottRotor's LinearBearing pickles, so stores written "
-                                       "before it are refused ('other settings'); the key needs a canonical model "
-                                       "digest instead of pickle bytes")
-def test_stores_written_before_the_map_kinds_resume(store, arguments, tmp_path, capsys):
-    """Stores written by the string-kind ``run_map`` (tests/data, made by the CLI of commit c143e2b with these
-    arguments) are resumed: same sweep key, nothing recomputed, the stored values read back."""
-    import json
+LEGACY_MAP = ["map", "examples/jeffcott.toml", "--omega-ex", "1300:1400:2", "--eps", "0.4:0.8:2", "--speed",
+              "critical1", "--no-progress", "--json"]
+LEGACY_RUNUP = ["--kind", "runup", "--output", "disc_y", "--operating-max", "260", "--set", "runup.speed_start=200.0",
+                "--set", "runup.speed_end=270.0", "--set", "runup.acceleration=50.0"]
+
+
+def _legacy_copy(store, tmp_path):
     import shutil
 
-    from antiresonance.cli import main
     from conftest import ROOT
 
     path = tmp_path / store
     shutil.copy(ROOT / "tests" / "data" / store, path)
     with xr.open_dataset(path) as before:
-        before = before.load()
-    code = main(["map", "examples/jeffcott.toml", "--omega-ex", "1300:1400:2", "--eps", "0.4:0.8:2", "--speed",
-                 "critical1", "--out", str(path), "--no-progress", "--json", *arguments])
+        return path, before.load()
+
+
+@pytest.mark.parametrize("store, arguments", [
+    ("map_floquet_v1.nc", ["--mode", "2"]),
+    ("map_runup_v1.nc", LEGACY_RUNUP),
+    ("map_floquet_df472ca.nc", ["--mode", "2"]),
+])
+def test_stores_written_before_the_map_kinds_resume(store, arguments, tmp_path, capsys):
+    """Stores keyed by the pickled model (key format 1) are resumed when what they record matches: nothing
+    recomputed, the stored values read back, the file left as it was.  ``*_v1``: written by the string-kind
+    ``run_map`` (the CLI of commit c143e2b with these arguments), which records no map options, so a note
+    says they were taken on trust; ``map_floquet_df472ca.nc``: by the map-kind CLI of commit df472ca, whose
+    ``sweep_settings_json`` lets every option be checked (no such note)."""
+    import json
+
+    from antiresonance.cli import main
+
+    path, before = _legacy_copy(store, tmp_path)
+    written = path.read_bytes()
+    code = main([*LEGACY_MAP, "--out", str(path), *arguments])
     assert code == 0
-    summary = json.loads(capsys.readouterr().out)
+    out, err = capsys.readouterr()
+    summary = json.loads(out)
     assert summary["computed_now"] == 0 and summary["points"] == 4
     field = "decay_rate" if summary["kind"] == "floquet" else "peak_first_critical"
     assert summary["best"][field] == pytest.approx(float(np.nanmax(before[field].values)) if field == "decay_rate"
                                                    else float(np.nanmin(before[field].values)), rel=1e-12)
+    note = (f"{path} was written by an older antiresonance whose resume key hashed the pickled model; resumed, as "
+            "its kind, grid, speed, excitation and model match")
+    assert note in err
+    trusted = "the options (--mode, --modes, --basis, --output, --operating-max, the run-up steps) it does not " \
+              "record are taken to be today's"
+    assert (trusted in err) == store.endswith("_v1.nc")
+    assert path.read_bytes() == written  # nothing computed, nothing rewritten
+
+
+@pytest.mark.parametrize("store, arguments, named", [
+    ("map_floquet_v1.nc", ["--mode", "2", "--set", "rotor.disc_mass=5100"],
+     r"param_disc_mass_kg: stored 5000\.0, now 5100\.0"),
+    ("map_floquet_v1.nc", ["--mode", "2", "--speed", "230"], r"speed_rad_s: stored 232\.94295202\d*, now 230\.0"),
+    ("map_runup_v1.nc", [*LEGACY_RUNUP, "--set", "runup.speed_end=280.0"],
+     r"model_file_json\.runup\.speed_end: stored 270\.0, now 280\.0"),
+    ("map_floquet_df472ca.nc", ["--mode", "1"], r"mode: stored 2, now 1"),
+    ("map_floquet_df472ca.nc", ["--mode", "2", "--basis", "modal"],
+     r'floquet_control: stored \{"basis": "ritz".*now \{"basis": "modal"'),
+])
+def test_older_stores_with_other_settings_are_refused_naming_them(store, arguments, named, tmp_path, capsys):
+    from antiresonance.cli import main
+
+    path, _ = _legacy_copy(store, tmp_path)
+    written = path.read_bytes()
+    assert main([*LEGACY_MAP, "--out", str(path), *arguments]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and err.startswith(f"antiresonance: error: --out = '{path}': holds a sweep "
+                                                         "with other settings (")
+    assert re.search(named, err), err
+    assert path.read_bytes() == written
+
+
+def test_an_older_store_recording_no_model_is_refused(tmp_path, capsys):
+    """A format-1 store written through the API without provenance records nothing its model could be checked
+    against: refused, saying why."""
+    from antiresonance.cli import main
+
+    path, before = _legacy_copy("map_floquet_v1.nc", tmp_path)
+    for name in [name for name in before.attrs if name.startswith("param_") or name == "model_file_json"]:
+        del before.attrs[name]
+    before.to_netcdf(path, engine="netcdf4")
+    assert main([*LEGACY_MAP, "--out", str(path), "--mode", "2"]) == 2
+    assert "older antiresonance whose resume key hashed the pickled model and records no model (param_* or " \
+           "model_file_json) to check it against: delete it to recompute the map" in capsys.readouterr().err

@@ -93,7 +93,7 @@ def run(args) -> int:
     provenance = with_provenance(xr.Dataset(), system.parameters, spec.source).attrs
     with progress_bar(f"{kind.name} map, points", not args.no_progress) as bar:
         design_map, computed = run_map(kind, problem, omega_ex, eps, args.out, scheduler=args.scheduler,
-                                       workers=args.workers, attrs=provenance,
+                                       workers=args.workers, attrs=provenance, announce=notes.append,
                                        progress=(lambda done, total: bar(done / total)) if bar else None)
     for note in notes:
         stderr(note)

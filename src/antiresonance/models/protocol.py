@@ -4,7 +4,9 @@ A model is what a model file builds (:class:`~antiresonance.models.jeffcott.Jeff
 :class:`~antiresonance.models.shaft_line.ShaftLine`); an assembled
 :class:`~antiresonance.models.system.RotorSystem` is its own model, fixed at the speed it was assembled for.
 Which integrator, steady-response method and critical-speed method each type gets is decided once, in
-:mod:`antiresonance.analysis.methods`; nothing else asks what type a model is.
+:mod:`antiresonance.analysis.methods`; nothing else asks what type a model is.  Every model is a frozen
+dataclass of numbers, strings, arrays and other such dataclasses, so that it has a canonical form
+(:mod:`antiresonance.models.canonical`) that identifies it across processes and code versions.
 
 =====================  =====================================================================================
 ``system(speed)``      the assembled :class:`RotorSystem` at ``speed`` rad/s (None: the model's nominal speed);

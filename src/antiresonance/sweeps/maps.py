@@ -12,7 +12,6 @@ points not yet done; one run at a time holds the store.
 
 from __future__ import annotations
 
-import pickle
 from pathlib import Path
 
 import numpy as np
@@ -20,22 +19,29 @@ import numpy as np
 from ..analysis.maps import DesignMap, DesignProblem, MapKind
 from ..analysis.runup import excitation_attrs
 from ..errors import require
+from ..models.canonical import canonical, digest
 from .cluster import dask_client
-from .store import SweepStore, sweep_key, sweep_settings
+from .store import SweepStore, legacy_settings, sweep_key, sweep_settings
+
+# the map options a store keyed by the pickled model does not record (named when it is resumed on trust)
+LEGACY_UNRECORDED = "the options (--mode, --modes, --basis, --output, --operating-max, the run-up steps)"
 
 
 def run_map(kind: MapKind, problem: DesignProblem, omega_ex_values, eps_values, path: str | Path, *, client=None,
             scheduler: str | None = None, workers: int | None = None, progress=None,
-            attrs: dict | None = None) -> tuple[DesignMap, int]:
+            attrs: dict | None = None, announce=None) -> tuple[DesignMap, int]:
     """Compute (or resume) the map of ``kind`` for ``problem`` and return it with the number of points computed
     by this call.
 
     ``path`` is the NetCDF store; an existing store with the same settings (the kind's
-    :meth:`~antiresonance.analysis.maps.MapKind.settings`, the pickled model, the grids and the matrices of the
-    model at the problem's speed) is resumed.  ``client``: a ``distributed.Client`` to use; otherwise one is
-    started by :func:`~antiresonance.sweeps.cluster.dask_client` (``scheduler`` address or a LocalCluster of
-    ``workers`` processes).  ``progress``: callable ``(points_done, points_total)``, called after every
-    finished task.  ``attrs``: provenance written into the store.
+    :meth:`~antiresonance.analysis.maps.MapKind.settings`, the model's canonical form
+    (:mod:`antiresonance.models.canonical`; its digest is the store's ``model_digest``), the grids and the
+    matrices of the model at the problem's speed) is resumed, as is a store of an older key format whose
+    records match (:mod:`antiresonance.sweeps.store`).  ``client``: a ``distributed.Client`` to use;
+    otherwise one is started by :func:`~antiresonance.sweeps.cluster.dask_client` (``scheduler`` address or a
+    LocalCluster of ``workers`` processes).  ``progress``: callable ``(points_done, points_total)``, called after every
+    finished task.  ``attrs``: provenance written into the store.  ``announce``: callable taking a one-line
+    note on how the store was opened (an older store resumed, what could not be checked).
     """
     omega_ex_values = np.asarray(omega_ex_values, dtype=float)
     eps_values = np.asarray(eps_values, dtype=float)
@@ -43,15 +49,21 @@ def run_map(kind: MapKind, problem: DesignProblem, omega_ex_values, eps_values, 
             "must be ascending values ≥ 0")
     settings = kind.settings(problem)
     system = problem.system
-    arrays = {"model": np.frombuffer(pickle.dumps(problem.model), dtype=np.uint8), "omega_ex": omega_ex_values,
-              "eps": eps_values, "mass": system.mass, "stiffness": system.stiffness, "damping": system.damping,
-              "bearing_stiffness": system.bearing_stiffness, "bearing_damping": system.bearing_damping,
-              "unbalance": system.unbalance}
+    arrays = {"omega_ex": omega_ex_values, "eps": eps_values, "mass": system.mass, "stiffness": system.stiffness,
+              "damping": system.damping, "bearing_stiffness": system.bearing_stiffness,
+              "bearing_damping": system.bearing_damping, "unbalance": system.unbalance}
+    model = canonical(problem.model)
     speed = kind.map_speed(problem)
     meta = {"analysis": f"map_{kind.name}", "speed_rad_s": np.nan if speed is None else speed,
-            **{f"excitation_{k}": v for k, v in excitation_attrs(problem.excitation).items()}, **(attrs or {})}
-    with SweepStore(path, {"omega_ex": omega_ex_values, "eps": eps_values}, kind.fields, sweep_key(settings, arrays),
-                    meta, sweep_settings(settings, arrays)) as store:
+            **{f"excitation_{k}": v for k, v in excitation_attrs(problem.excitation).items()}, **(attrs or {}),
+            "model_digest": digest(model)}
+    # a store keyed by the pickled model (key format 1) is checked against these, the model left out
+    legacy = (legacy_settings(settings, arrays), LEGACY_UNRECORDED)
+    with SweepStore(path, {"omega_ex": omega_ex_values, "eps": eps_values}, kind.fields,
+                    sweep_key({**settings, "model": model}, arrays), meta,
+                    sweep_settings({**settings, "model": model}, arrays), legacy) as store:
+        for note in store.notes if announce else ():
+            announce(note)
         tasks = kind.tasks(problem, omega_ex_values, eps_values, store.done)
         computed = 0
         if tasks:
