@@ -1,7 +1,8 @@
 """The ``antiresonance`` command line: a thin layer over the Python API.
 
 Exit status: 0 success, 1 the analysis ran but found the system unstable, 2 bad input (one line on stderr
-naming the key, the value and the allowed range; no traceback), 130 interrupted (Ctrl-C or SIGTERM, one line),
+naming the key, the value and the allowed range; no traceback), 130 interrupted (Ctrl-C or SIGTERM, one line;
+a map's says how many points its store kept),
 141 the output pipe was closed (``| head``, one line).
 """
 
@@ -40,15 +41,44 @@ def parser() -> argparse.ArgumentParser:
     return root
 
 
-class Terminated(KeyboardInterrupt):
-    """SIGTERM, raised in the main thread so that ``finally`` blocks (a sweep store's flush) run."""
+def _signalled(signum, frame):
+    """SIGINT and SIGTERM raised in the main thread so that ``finally`` blocks (a sweep store's flush) run, as
+    :class:`~antiresonance.errors.Interrupted`: a KeyboardInterrupt, but not the plain one, which CPython, once
+    it escaped code run by an extension's import, remembers and turns into death by SIGINT at exit, whatever
+    status the command returned."""
+    from .errors import Interrupted
 
-
-def _terminate(signum, frame):
-    raise Terminated()
+    raise Interrupted(signum, "interrupted" if signum == signal.SIGINT else "terminated")
 
 
 def main(argv: list[str] | None = None) -> int:
+    """Run the command of ``argv`` (default ``sys.argv[1:]``) and return its exit status; the signal handlers
+    it installs are the previous ones again on return."""
+    return _main(argv, after=None)
+
+
+def script() -> None:
+    """The program (``antiresonance``, ``python -m antiresonance.cli``): the command, then exit with its
+    status.  SIGINT and SIGTERM go from the command's handlers straight to ignored once it has returned: a
+    signal while the interpreter shuts down (a quarter of a second with Dask and Numba loaded), the work done
+    and reported, would otherwise end the process by the signal, its status lost."""
+    sys.exit(_main(None, after=signal.SIG_IGN))
+
+
+def _main(argv: list[str] | None, after) -> int:
+    # first thing: a signal while the parser is built or the command imports its modules ends quietly too
+    previous = {signum: _install(signum, _signalled) for signum in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        return _run(argv)
+    except KeyboardInterrupt as interrupt:  # anywhere: parsing, imports, the command
+        print(f"antiresonance: {getattr(interrupt, 'message', None) or 'interrupted'}", file=sys.stderr)
+        return 130
+    finally:
+        for signum, handler in previous.items():
+            _install(signum, handler if after is None else after)
+
+
+def _run(argv: list[str] | None) -> int:
     args = parser().parse_args(argv)
     if args.version:
         from . import __version__
@@ -60,16 +90,11 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     from .errors import InputError
 
-    previous = _install(signal.SIGTERM, _terminate)
     try:
         return args.handler(args)
     except InputError as error:
         print(f"{PREFIX}{error}", file=sys.stderr)
         return 2
-    except KeyboardInterrupt as interrupt:
-        print("antiresonance: terminated" if isinstance(interrupt, Terminated) else "antiresonance: interrupted",
-              file=sys.stderr)
-        return 130
     except BrokenPipeError:
         _quiet_stdout()
         print("antiresonance: stopped: the output pipe was closed", file=sys.stderr)
@@ -82,8 +107,6 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{PREFIX}{error.filename or 'file'} = {error.strerror or error}: could not be read or written",
               file=sys.stderr)
         return 2
-    finally:
-        _install(signal.SIGTERM, previous)
 
 
 def _install(signum, handler):
@@ -105,4 +128,4 @@ def _quiet_stdout() -> None:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    script()

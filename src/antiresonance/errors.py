@@ -26,3 +26,13 @@ def require(condition: bool, key: str, value: object, allowed: str) -> None:
     """Raise :class:`InputError` unless ``condition`` holds."""
     if not condition:
         raise InputError(key, value, allowed)
+
+
+class Interrupted(KeyboardInterrupt):
+    """A run stopped by a signal (``signum``: SIGINT or SIGTERM) after keeping what it had finished;
+    ``message`` says what was kept and how to go on, in one line.  The CLI prints it and exits 130."""
+
+    def __init__(self, signum: int, message: str):
+        self.signum = signum
+        self.message = message
+        super().__init__(message)

@@ -1,6 +1,6 @@
 """A small map killed at random moments (SIGKILL, SIGTERM, Ctrl-C) and resumed until done: no finished point
-is lost or recomputed, the store stays readable, Ctrl-C and SIGTERM end with one line, nothing is left
-half-written.
+is lost or recomputed, the store stays readable, Ctrl-C and SIGTERM end within 120 s with exit 130 and one
+line that counts the points kept, nothing is left half-written.
 
 ``python tests/sweeps/test_kill_resume.py --rounds 20`` repeats the trial and prints the figures.
 """
@@ -17,7 +17,6 @@ import time
 from pathlib import Path
 
 import numpy as np
-import pytest
 import xarray as xr
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -31,6 +30,21 @@ def _state(path: Path):
         return np.zeros((24, 3), bool), np.full((24, 3), np.nan)
     with xr.open_dataset(path, engine="netcdf4") as data:
         return data["done"].values.astype(bool), data["computed_at"].values.copy()
+
+
+NOTES = ("critical speeds ",)  # what the map says on stderr once it has run, signalled or not
+
+
+def _quiet_stop(code: int, stdout: str, stderr: str, signum: int, path: Path, done: int) -> bool:
+    """Whether a signalled run ended as documented: exit 130 and one line besides the map's notes, naming the
+    signal and, once the map ran, the points its store holds (those on disk) and the command to resume; or,
+    for a signal that came as the finished run was exiting, its status 0 and summary, the map complete."""
+    lines = [line for line in stderr.splitlines() if line.strip() and not line.startswith(NOTES)]
+    if code == 0:
+        return not lines and done == 24 * 3 and json.loads(stdout)["points"] == done
+    word = "interrupted" if signum == signal.SIGINT else "terminated"
+    kept = f"antiresonance: {word}; {done} of {24 * 3} points kept in {path}, rerun the same command to resume"
+    return code == 130 and len(lines) == 1 and lines[0] in (kept, f"antiresonance: {word}")  # bare: before the map
 
 
 def trial(path: Path, rounds: int, seed: int) -> dict:
@@ -63,16 +77,15 @@ def trial(path: Path, rounds: int, seed: int) -> dict:
             os.killpg(os.getpgid(process.pid), signal.SIGKILL)
             stdout, stderr = process.communicate()
             killed = signal.SIGKILL
-        if killed in (signal.SIGTERM, signal.SIGINT):
-            lines = [line for line in stderr.splitlines() if line.strip()]
-            if process.returncode != 130 or len(lines) != 1:
-                figures["noisy_stops"] += 1
-                figures.setdefault("noisy_stderr", []).append(f"{process.returncode}: {stderr[-400:]}")
         try:
             now_done, now_stamps = _state(path)
         except (OSError, ValueError):
             figures["unreadable"] += 1
             continue
+        if killed in (signal.SIGTERM, signal.SIGINT) and not _quiet_stop(process.returncode, stdout, stderr, killed,
+                                                                          path, int(now_done.sum())):
+            figures["noisy_stops"] += 1
+            figures.setdefault("noisy_stderr", []).append(f"{process.returncode}: {stderr[-400:]}")
         figures["lost"] += int(np.sum(done & ~now_done))
         figures["recomputed"] += int(np.sum(done & now_done & (now_stamps != stamps)))
         if killed is None:
@@ -104,10 +117,8 @@ def test_kill_at_random_moments_and_resume(tmp_path):
     direct = floquet_map(DesignProblem(spec.model.system(speed), spec.excitation), omega_ex, eps)
     assert np.allclose(resumed, direct.values["decay_rate"], rtol=1e-9, atol=1e-12)
     assert figures["parts_left"] == 0, figures
-    if figures["hangs"] or figures["noisy_stops"]:  # durability holds (above); the exit after a signal is open
-        pytest.xfail(f"open defect: of {figures['kills']} signalled map runs, {figures['hangs']} did not end within "
-                     f"120 s and {figures['noisy_stops']} ended without exit 130 and one line "
-                     f"({figures.get('noisy_stderr', [])}); their stores were intact")
+    # every SIGINT / SIGTERM ended within 120 s with exit 130 and its one line, counting the points on disk
+    assert figures["kills"] >= 1 and figures["hangs"] == figures["noisy_stops"] == 0, str(figures)
 
 
 if __name__ == "__main__":  # pragma: no cover - the report's figures

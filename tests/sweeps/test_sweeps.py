@@ -1,6 +1,8 @@
 """Dask sweeps: a real LocalCluster (2 workers), incremental store, resume without recomputation."""
 
+import os
 import re
+import signal
 from dataclasses import replace
 
 import numpy as np
@@ -81,6 +83,35 @@ def test_interrupted_runup_map_resumes_without_recomputation(client, jeffcott, t
     assert peaks[1, 1] < peaks[1, 0]
     assert np.all(result.values["stable"] == 1)
     assert replace(excitation).eps == excitation.eps  # the template is left alone
+
+
+@pytest.mark.parametrize("signum, word", [(signal.SIGTERM, "terminated"), (signal.SIGINT, "interrupted")])
+def test_a_signal_stops_the_map_between_tasks_keeping_every_finished_point(client, jeffcott, tmp_path, signum,
+                                                                           word):
+    """A signal during a map is held until the point being recorded is on disk; the tasks already finished are
+    recorded too, the rest cancelled, and then :class:`Interrupted` says how many points the store kept.  The
+    handlers of before the map are back."""
+    from antiresonance.errors import Interrupted
+
+    problem = replace(jeffcott, runup=RunUp(0.0, 2400.0, 50.0))  # 0.2 s a run-up
+    omega_ex, eps = np.array([5.0, 5.5, 6.0]) * OMEGA0, np.array([0.4, 0.8])
+    path = tmp_path / "map.nc"
+    before = signal.getsignal(signum)
+
+    def signalled(done, total):
+        if done == 2:  # two run-ups on disk, two running, two waiting: the signal arrives while the loop runs
+            os.kill(os.getpid(), signum)
+
+    with pytest.raises(Interrupted) as stop:
+        run_map(RUNUP_MAP, problem, omega_ex, eps, path, client=client, progress=signalled)
+    with xr.open_dataset(path) as stored:
+        kept = int(stored["done"].values.sum())
+    assert 2 <= kept < 6
+    assert stop.value.signum == signum
+    assert stop.value.message == f"{word}; {kept} of 6 points kept in {path}, rerun the same command to resume"
+    assert signal.getsignal(signum) is before
+    result, computed = run_map(RUNUP_MAP, problem, omega_ex, eps, path, client=client)
+    assert computed == 6 - kept and np.isfinite(result.values["peak_first_critical"]).all()
 
 
 def test_existing_scheduler_by_address(client, jeffcott, tmp_path):

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import logging
 import os
 from contextlib import contextmanager
 
 from ..errors import InputError, require
 
 CONNECT_TIMEOUT = 5.0  # s to wait for a running scheduler to answer before giving up
+CLOSE_TIMEOUT = 5.0  # s to wait for a LocalCluster's client, then the cluster, to close
 
 
 @contextmanager
@@ -16,7 +18,8 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
     :data:`CONNECT_TIMEOUT` s for it to answer, otherwise to a LocalCluster started in this process with
     ``workers`` ≥ 1 worker processes (default one per core), one thread each (the kernels are single-threaded
     Numba), without the workers' statistical profiler (it samples every task's stack every 10 ms, CPU the
-    sweep's own tasks need when there is one worker per core).  Closed on exit."""
+    sweep's own tasks need when there is one worker per core), their logs below errors silenced (a task
+    cancelled by a stop is no warning).  Closed on exit, within :data:`CLOSE_TIMEOUT` s per step."""
     require(workers is None or (isinstance(workers, int) and workers >= 1), "--workers", workers,
             "must be an integer ≥ 1 (worker processes)")
     import dask
@@ -38,34 +41,62 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
         return
     count = workers or os.cpu_count() or 1
     with dask.config.set({"distributed.worker.profile.enabled": False}), _quiet_logs():
-        with _sigint_ignored():  # inherited by the worker processes started here
-            cluster = LocalCluster(n_workers=count, threads_per_worker=1, processes=True, dashboard_address=None)
-        with cluster, Client(cluster) as client:
+        with _sigint_blocked():  # inherited by the worker processes started here
+            cluster = LocalCluster(n_workers=count, threads_per_worker=1, processes=True, dashboard_address=None,
+                                   silence_logs=logging.ERROR)
+        client = None
+        try:
+            client = Client(cluster)
             yield client
+        finally:
+            _close(client, cluster)
+
+
+def _close(client, cluster) -> None:
+    """Close ``client`` and ``cluster``, each within :data:`CLOSE_TIMEOUT` s; worker processes still alive
+    after a close that failed or timed out are killed (they hold nothing: the sweep's results are the
+    caller's, written by this process)."""
+    import signal
+
+    pids = [nanny.pid for nanny in list(cluster.workers.values()) if getattr(nanny, "pid", None)]
+    try:
+        if client is not None:
+            client.close(timeout=CLOSE_TIMEOUT)
+        cluster.close(timeout=CLOSE_TIMEOUT)
+    except Exception:  # a close that timed out or tripped on a worker still starting: end them
+        for pid in pids:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:
+                pass
 
 
 @contextmanager
-def _sigint_ignored():
-    """SIGINT ignored while worker processes start: Ctrl-C then stops the sweep in this process, which cancels
-    their tasks and closes them, instead of printing a traceback from every worker."""
+def _sigint_blocked():
+    """SIGINT blocked in this thread while the worker processes start: the threads and processes started
+    meanwhile inherit the mask, so Ctrl-C (sent to the whole process group) reaches only this process, which
+    stops the sweep and closes them, instead of a traceback from every worker.  A SIGINT arriving meanwhile
+    waits, pending, and is delivered here when the block is lifted (ignoring it instead would lose it)."""
     import signal
     import threading
 
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    from multiprocessing import resource_tracker
+
+    resource_tracker.ensure_running()  # its first start unblocks SIGINT in the starting thread: done before
+    previous = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, previous)
+        signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
 @contextmanager
 def _quiet_logs():
     """Dask's warnings about workers and connections closing (a sweep interrupted or ended) and about its
     dashboard port being taken (another cluster on this machine) silenced."""
-    import logging
     import warnings
 
     loggers = [logging.getLogger(name) for name in ("distributed", "distributed.nanny", "distributed.worker",

@@ -6,21 +6,27 @@ task per (Ω_ex, ε) point, a full run-up of the problem's model by its own inte
 
 Tasks are submitted together and recorded as they finish; the store (:mod:`antiresonance.sweeps.store`) is
 rewritten as each task finishes (a Floquet line or a run-up point: milliseconds to write against tens of
-milliseconds to seconds to compute) and on the way out (Ctrl-C, SIGTERM); progress counts only points on disk.  Rerun with the same arguments, the sweep computes only the
-points not yet done; one run at a time holds the store.
+milliseconds to seconds to compute) and on the way out; progress counts only points on disk.  Rerun with the
+same arguments, the sweep computes only the points not yet done; one run at a time holds the store.
+
+SIGINT (Ctrl-C) and SIGTERM are held off while the map runs (:mod:`antiresonance.sweeps.interrupt`): the
+sweep records the tasks already finished, writes the store, closes its cluster within a bounded time and only
+then raises :class:`~antiresonance.errors.Interrupted`, whose message counts the points kept.
 """
 
 from __future__ import annotations
 
+import signal
 from pathlib import Path
 
 import numpy as np
 
 from ..analysis.maps import DesignMap, DesignProblem, MapKind
 from ..analysis.runup import excitation_attrs
-from ..errors import require
+from ..errors import Interrupted, require
 from ..models.canonical import canonical, digest
 from .cluster import dask_client
+from .interrupt import Held, signals_held
 from .store import SweepStore, legacy_settings, sweep_key, sweep_settings
 
 # the map options a store keyed by the pickled model does not record (named when it is resumed on trust)
@@ -59,9 +65,9 @@ def run_map(kind: MapKind, problem: DesignProblem, omega_ex_values, eps_values, 
             "model_digest": digest(model)}
     # a store keyed by the pickled model (key format 1) is checked against these, the model left out
     legacy = (legacy_settings(settings, arrays), LEGACY_UNRECORDED)
-    with SweepStore(path, {"omega_ex": omega_ex_values, "eps": eps_values}, kind.fields,
-                    sweep_key({**settings, "model": model}, arrays), meta,
-                    sweep_settings({**settings, "model": model}, arrays), legacy) as store:
+    with signals_held() as held, SweepStore(path, {"omega_ex": omega_ex_values, "eps": eps_values}, kind.fields,
+                                            sweep_key({**settings, "model": model}, arrays), meta,
+                                            sweep_settings({**settings, "model": model}, arrays), legacy) as store:
         for note in store.notes if announce else ():
             announce(note)
         tasks = kind.tasks(problem, omega_ex_values, eps_values, store.done)
@@ -69,34 +75,55 @@ def run_map(kind: MapKind, problem: DesignProblem, omega_ex_values, eps_values, 
         if tasks:
             if client is None:
                 with dask_client(scheduler, workers) as own:
-                    computed = _gather(own, tasks, store, progress)
+                    computed = _gather(own, tasks, store, progress, held)
             else:
-                computed = _gather(client, tasks, store, progress)
+                computed = _gather(client, tasks, store, progress, held)
         elif not store.path.exists():
             store.flush(force=True)
         dataset = store.dataset
+    if held.received:  # every finished point is on disk and the cluster closed: now stop
+        done = int(dataset["done"].values.sum())
+        raise Interrupted(held.signum, f"{'interrupted' if held.signum == signal.SIGINT else 'terminated'}; "
+                                       f"{done} of {dataset['done'].size} points kept in {store.path}, rerun "
+                                       "the same command to resume")
     return DesignMap(kind, omega_ex_values, eps_values, {name: dataset[name].values for name in kind.fields},
                      speed, dict(dataset.attrs)), computed
 
 
-def _gather(client, tasks, store: SweepStore, progress) -> int:
+POLL = 0.05  # s between two looks for finished tasks (a signal wakes the loop at once)
+
+
+def _gather(client, tasks, store: SweepStore, progress, held: Held) -> int:
     """Record each task as it finishes and write the store before going on (atomically, so a kill at any
-    moment leaves the previous or the new file), and always on the way out (end, error, Ctrl-C, SIGTERM).
-    ``progress`` is told only of points already on disk: a point reported finished is never lost."""
+    moment leaves the previous or the new file), and always on the way out (end, error, signal).  On a signal
+    (``held``) the tasks already finished are recorded too, the rest cancelled.  ``progress`` is told only of
+    points already on disk: a point reported finished is never lost."""
     from distributed import as_completed
 
     total = store.done.size
     futures = {client.submit(function, *arguments, pure=False): index for index, function, arguments in tasks}
+    pending = as_completed(futures, with_results=True)
     computed = 0
     try:
-        for future, values in as_completed(futures, with_results=True):
-            index = futures[future]
-            store.record(index, values)
-            computed += int(np.size(store.done[index]))
-            store.flush()
+        while not pending.is_empty() and not held.received:
+            if not pending.has_ready():
+                held.wait(POLL)
+                continue
+            future, values = next(pending)
+            computed += _record(store, futures[future], values)
             if progress is not None:
                 progress(int(store.done.sum()), total)
+        for future, values in pending.next_batch(block=False) if held.received else ():
+            if future.status == "finished":
+                computed += _record(store, futures[future], values)
     finally:
         store.flush()
         client.cancel(list(futures))
     return computed
+
+
+def _record(store: SweepStore, index, values) -> int:
+    """Record one finished task and write the store; the number of points it held."""
+    store.record(index, values)
+    store.flush()
+    return int(np.size(store.done[index]))
