@@ -16,6 +16,7 @@ run: $(STAMP)
 	$(BIN)/antiresonance reproduce jeffcott --out results/jeffcott
 	$(BIN)/antiresonance reproduce bearings --out results/bearings
 	$(BIN)/antiresonance reproduce turbine --out results/turbine
+	$(BIN)/antiresonance reproduce mechanism --out results/mechanism
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q

@@ -418,7 +418,8 @@ def floquet_path(system: RotorSystem, excitation: Excitation, scales=(1.0,),
     for scale in path:
         current = np.linalg.eigvals(monodromy(system, excitation, n_steps, fraction=scale, operands=operands))
         current = current[_match(multipliers, current)]
-        turn = np.angle(current / np.where(multipliers == 0, 1, multipliers)) / period
+        with np.errstate(over="ignore", invalid="ignore"):  # unresolved (underflowed) multipliers: turn unused
+            turn = np.angle(current / np.where(multipliers == 0, 1, multipliers)) / period
         frequencies = frequencies + np.where(_resolved(current), turn, 0.0)
         multipliers = current
         saved[float(scale)] = (multipliers, frequencies)

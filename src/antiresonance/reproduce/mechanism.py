@@ -101,7 +101,10 @@ def figure(result: dict):
         ax.plot([r["modes"] for r in rows], [r["decay_rate_per_s"] for r in rows], marker=marker, label=f"{kind} basis")
     ax.axhline(full, color="k", lw=1.0, label=f"full state (Hill): {full:.1f} 1/s")
     ax.axhline(sigma0, color="0.5", ls="--", lw=1.0, label=f"unmodulated: {sigma0:.1f} 1/s")
-    ax.set_xscale("log", base=2)
+    sizes = sorted({r["modes"] for r in result["bases"]})
+    if sizes[-1] >= 4 * sizes[0]:
+        ax.set_xscale("log", base=2)
+    ax.set_xticks(sizes, [str(n) for n in sizes])
     ax.set_xlabel("modes in the basis")
     ax.set_ylabel("decay rate σ of the target mode (1/s)")
     ax.set_title(f"{result['name']}: σ at ε = {EPS} by basis", fontsize=9)
