@@ -151,3 +151,43 @@ def test_target_mode_objective(jeffcott):
         assert np.all(target.values["decay_rate"] >= default.values["decay_rate"])
     with pytest.raises(InputError, match="mode"):
         floquet_map(DesignProblem(system, excitation, mode=9), grid[:1], [0.4])
+
+
+def test_ranked_points_best_first_without_unstable_neighbours():
+    """The Floquet map's ranking: decay rate descending over stable points whose Ω_ex neighbours are stable;
+    ``best`` is its first."""
+    from antiresonance.analysis.maps import FLOQUET_MAP, DesignMap
+
+    decay = np.array([[1.0, 5.0], [4.0, 2.0], [9.0, 3.0], [6.0, 7.0]])
+    max_real = -np.ones_like(decay)
+    max_real[3, 0] = 0.5  # (3, 0) unstable: it and (2, 0) drop out
+    design_map = DesignMap(FLOQUET_MAP, np.arange(4.0), np.array([0.4, 0.8]),
+                           {"decay_rate": decay, "max_real": max_real}, 100.0, {})
+    assert design_map.ranked() == [(3, 1), (0, 1), (1, 0), (2, 1), (1, 1), (0, 0)]
+    assert design_map.best() == (3, 1)
+
+
+@pytest.mark.parametrize("objective", ["decay", "operating-max"])
+def test_recommend_checks_the_whole_range(jeffcott, objective):
+    """With the whole-range checks the chosen point passes them (Floquet-stable, harmonic-balance operating
+    maximum not above the unmodulated one); ``decay`` stops at the first passing candidate, ``operating-max``
+    tries all and takes the smallest operating maximum of those that pass."""
+    from antiresonance.analysis.design import WholeRange
+
+    system, excitation = jeffcott
+    whole = WholeRange(np.linspace(SHORT_RUNUP.speed_start, SHORT_RUNUP.speed_end, 131), "disc_r", candidates=3,
+                       objective=objective)
+    problem = DesignProblem(system, excitation, speed=233.4, runup=SHORT_RUNUP)  # the 1st critical
+    design = recommend(problem, Constraints(4.0 * OMEGA0, 8.0 * OMEGA0, 0.8), n_omega_ex=17, n_eps=4,
+                       whole_range=whole)
+    tried = design["candidates"]
+    assert design["constraints_met"] and design["stable_all_speeds"]
+    assert design["operating_max_m"] <= design["operating_max_unmodulated_m"]
+    accepted = [row for row in tried if row["accepted"]]
+    if objective == "decay":
+        assert len(tried) == 1 and tried[0]["decay_rate_per_s"] == max(r["decay_rate_per_s"] for r in tried)
+    else:
+        assert len(tried) == 3
+        best = min(accepted, key=lambda row: row["operating_max_m"])
+        assert design["eps"] == best["eps"]
+        assert abs(design["omega_ex_rad_s"] - best["omega_ex_rad_s"]) <= 4.0 * OMEGA0 / 16  # refined within a step

@@ -30,10 +30,11 @@ def test_a_floquet_map_over_eps_of_per_bearing_laws(tmp_path):
 
 def test_a_design_over_eps_of_per_bearing_laws(tmp_path):
     process = cli("design", model(tmp_path), "--speed", "critical1", "--omega-ex-range", "100:400",
-                  "--eps-max", "0.3", "--grid", "3x1", "--modes", "4", "--no-progress", "--json")
+                  "--eps-max", "0.3", "--grid", "3x1", "--modes", "4", "--no-progress", "--json",
+                  "--allow-operating-increase")  # every point of this small line raises the operating maximum
     assert process.returncode == 0, process.stderr
     design = json.loads(process.stdout)
-    assert design["eps"] == 0.3 and 100.0 <= design["omega_ex_rad_s"] <= 400.0
+    assert design["eps"] == 0.3 and 100.0 <= design["omega_ex_rad_s"] <= 400.0 and design["constraints_met"]
 
 
 def test_per_bearing_laws_all_still_have_no_depth_to_scale(tmp_path):

@@ -16,7 +16,9 @@ import numpy as np
 
 from ..errors import require
 from .averaging import averaged_decay_rate, combination_group, least_damped_index, modal_form
+from .design_constraints import verify_design
 from .floquet import floquet, mode_labels
+from .harmonic_balance import harmonic_balance
 from .maps import DesignProblem, at_depth, floquet_map, runup_point
 from .modes import modes
 from .rules import rule_frequencies
@@ -116,8 +118,75 @@ class Constraints:
         require(math.isfinite(self.eps_max) and 0 < self.eps_max < 1, "eps_max", self.eps_max, "must be in (0, 1)")
 
 
+OBJECTIVES = ("decay", "operating-max")
+
+
+@dataclass(frozen=True)
+class WholeRange:
+    """The checks over the whole speed range a recommended point must pass (issue 14 item 3), by
+    :func:`~antiresonance.analysis.design_constraints.verify_design` on each candidate: Floquet-stable at
+    ``stability_grid`` uniform speeds of the run-up range plus every speed where a combination resonance
+    Ω_ex ± ω_j ± ω_k can sit, and a harmonic-balance operating-range maximum of ``output`` (over ``speeds``,
+    rad/s) no larger than the unmodulated one unless ``allow_increase``.  ``objective``: ``decay`` takes the
+    first candidate, in the map's order, that passes; ``operating-max`` the passing one of the ``candidates``
+    best map points with the smallest operating-range maximum.  ``basis`` (kind, modes, converged) and
+    ``kind`` describe the Floquet basis."""
+
+    speeds: np.ndarray
+    output: str
+    stability_grid: int = 8
+    allow_increase: bool = False
+    objective: str = "decay"
+    candidates: int = 5
+    basis: dict | None = None
+    kind: str = "ritz"
+
+    def __post_init__(self) -> None:
+        require(self.objective in OBJECTIVES, "objective", self.objective, f"one of {', '.join(OBJECTIVES)}")
+        require(isinstance(self.candidates, int) and self.candidates >= 1, "candidates", self.candidates,
+                "must be an integer ≥ 1")
+
+    def reasons(self, checks: dict) -> list[str]:
+        """Why a point fails the checks (empty: it passes)."""
+        out = []
+        if not checks["stable_all_speeds"]:
+            out.append("Floquet-unstable at " + ", ".join(f"{s:.0f}" for s in checks["unstable_speeds_rad_s"])
+                       + " rad/s")
+        if not self.allow_increase and checks["operating_max_m"] > checks["operating_max_unmodulated_m"] * (1 + 1e-6):
+            out.append(f"operating-range maximum {checks['operating_max_m'] * 1e6:.3g} µm above the unmodulated "
+                       f"{checks['operating_max_unmodulated_m'] * 1e6:.3g} µm")
+        return out
+
+
+def _whole_range_choice(problem: DesignProblem, design_map, ranked, whole_range: WholeRange, omega_ex_range):
+    """(index into ``ranked`` of the chosen point, its checks, the candidates tried) by the rule of
+    :class:`WholeRange`; the best-ranked point when none passes."""
+    require(problem.speed is not None, "speed", problem.speed, "the whole-range checks need the design speed")
+    plain = harmonic_balance(problem.model, at_depth(problem.excitation, 0.0), whole_range.speeds)
+    tried, checks = [], []
+    for k, (i, j) in enumerate(ranked[:whole_range.candidates]):
+        point = at_depth(problem.excitation, float(design_map.eps[j]), float(design_map.omega_ex[i]))
+        result = verify_design(problem.model, point, problem.speed, whole_range.speeds, whole_range.output,
+                               problem.operating_max, omega_ex_range, whole_range.basis, problem.n_modes,
+                               whole_range.kind, whole_range.stability_grid, problem.floquet_control, plain)
+        reasons = whole_range.reasons(result)
+        checks.append(result)
+        tried.append({"omega_ex_rad_s": result["omega_ex_rad_s"], "eps": result["eps"],
+                      "decay_rate_per_s": float(design_map.values["decay_rate"][i, j]),
+                      "operating_max_m": result["operating_max_m"], "stable_all_speeds": result["stable_all_speeds"],
+                      "accepted": not reasons, "reasons": reasons})
+        if not reasons and whole_range.objective == "decay":
+            break
+    passing = [k for k, row in enumerate(tried) if row["accepted"]]
+    if not passing:
+        return 0, checks[0], tried
+    chosen = min(passing, key=lambda k: tried[k]["operating_max_m"]) if whole_range.objective == "operating-max" \
+        else passing[0]
+    return chosen, checks[chosen], tried
+
+
 def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int = 60, n_eps: int = 8,
-              progress=None) -> dict:
+              progress=None, whole_range: WholeRange | None = None) -> dict:
     """Best design point inside ``constraints``: the grid point of largest least-damped (or ``problem.mode``)
     decay rate of the Floquet map at the problem's speed among those that are stable and whose Ω_ex neighbours
     at the same ε are stable too (:meth:`~antiresonance.analysis.maps.MapKind.best`), refined in Ω_ex, then
@@ -126,6 +195,11 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
     distance in Ω_ex to the nearest unstable grid point of the map (any ε ≤ eps_max).  The ratio ε_C/ε_K and
     the waveform are those of ``problem.excitation``.
 
+    With ``whole_range`` the point must also pass the checks over the whole speed range (:class:`WholeRange`):
+    the map's best points are tried in order and the first that passes (or the one of smallest operating-range
+    maximum) is taken, its grid Ω_ex then refined only if the refined point passes too; the result has the
+    checks' fields, ``"constraints_met"`` and ``"candidates"`` (each point tried, with why it was refused).
+
     ``progress(fraction)`` is told how far the two verification run-ups (0 to 1 over both) have come."""
     require(problem.runup is not None, "runup", problem.runup, "the verification needs the run-up settings")
     system, excitation, control = problem.system, problem.excitation, problem.floquet_control
@@ -133,15 +207,31 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
     omega_grid = np.linspace(constraints.omega_ex_min, constraints.omega_ex_max, n_omega_ex)
     eps_grid = np.linspace(0.0, constraints.eps_max, n_eps + 1)[1:]
     design_map = floquet_map(problem, omega_grid, eps_grid)
-    best = design_map.best()
-    require(best is not None, "constraints", constraints, "no stable point inside the constraints")
-    i, j = best
+    ranked = design_map.ranked()
+    require(bool(ranked), "constraints", constraints, "no stable point inside the constraints")
+    omega_ex_range = (constraints.omega_ex_min, constraints.omega_ex_max,
+                      (constraints.omega_ex_max - constraints.omega_ex_min) / max(n_omega_ex - 1, 1))
+    whole = {}
+    pick = 0
+    if whole_range is not None:
+        pick, checks, tried = _whole_range_choice(problem, design_map, ranked, whole_range, omega_ex_range)
+        whole = {**checks, "constraints_met": any(row["accepted"] for row in tried), "candidates": tried,
+                 "objective": whole_range.objective}
+    i, j = ranked[pick]
     unstable_omegas = design_map.omega_ex[np.any(design_map.values["max_real"] >= 0, axis=1)]
     eps = float(eps_grid[j])
     chosen = at_depth(excitation, eps)
     local = omega_grid[max(0, i - 1): i + 2]
     refined = anti_resonance(replace(problem, excitation=chosen), local) if local.size == 3 else None
     omega_ex = refined["omega_ex_rad_s"] if refined and refined["stable"] else float(omega_grid[i])
+    if whole_range is not None and omega_ex != float(omega_grid[i]) and whole["constraints_met"]:
+        again = verify_design(problem.model, chosen.at_frequency(omega_ex), speed, whole_range.speeds,
+                              whole_range.output, problem.operating_max, omega_ex_range, whole_range.basis, n_modes,
+                              whole_range.kind, whole_range.stability_grid, control)
+        if whole_range.reasons(again):
+            omega_ex = float(omega_grid[i])  # the refinement left the checked region: keep the grid point
+        else:
+            whole.update(again)
     chosen = chosen.at_frequency(omega_ex)
     exponents = floquet(system, chosen, control, n_modes, speed, mode=mode)
 
@@ -167,4 +257,4 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
             "operating_range_ok": bool(verified["max_operating"] <= reference["max_operating"] * (1 + 1e-6)),
             "constraints": {"omega_ex_min_rad_s": constraints.omega_ex_min, "omega_ex_max_rad_s": constraints.omega_ex_max,
                             "eps_max": constraints.eps_max, "operating_max_rad_s": problem.operating_max},
-            "map": design_map}
+            "map": design_map, **whole}

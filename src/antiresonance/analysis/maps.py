@@ -158,9 +158,20 @@ class MapKind:
         """``(index, function, arguments)`` of every task whose points are not ``done`` (n_omega_ex, n_eps)."""
         raise NotImplementedError
 
+    def score(self, design_map: "DesignMap") -> np.ndarray:
+        """(n_omega_ex, n_eps) merit of each point by the kind's rule, −inf where a point does not qualify."""
+        raise NotImplementedError
+
     def best(self, design_map: "DesignMap") -> tuple[int, int] | None:
         """Grid indices (Ω_ex, ε) of the map's best point, or None if no point qualifies."""
-        raise NotImplementedError
+        return _argmax(self.score(design_map))
+
+    def ranked(self, design_map: "DesignMap") -> list[tuple[int, int]]:
+        """Grid indices of every qualifying point, best first."""
+        score = self.score(design_map)
+        score = np.where(np.isnan(score), -np.inf, score)
+        order = np.argsort(-score, axis=None, kind="stable")
+        return [tuple(int(v) for v in np.unravel_index(k, score.shape)) for k in order if np.isfinite(score.flat[k])]
 
 
 # fields added to the run-up settings after the first stored maps, with their defaults: left out of the resume
@@ -195,14 +206,14 @@ class FloquetMapKind(MapKind):
                                                   problem.floquet_control, problem.n_modes, problem.mode))
                 for i, w in enumerate(omega_ex) if not done[i].all()]
 
-    def best(self, design_map):
-        """The largest decay rate among stable points whose Ω_ex neighbours at the same ε are stable too (a
-        point next to an instability band is not robust)."""
+    def score(self, design_map):
+        """The decay rate of stable points whose Ω_ex neighbours at the same ε are stable too (a point next to an
+        instability band is not robust)."""
         unstable = design_map.values["max_real"] >= 0
         near = unstable.copy()
         near[1:] |= unstable[:-1]
         near[:-1] |= unstable[1:]
-        return _argmax(np.where(near, -np.inf, design_map.values["decay_rate"]))
+        return np.where(near, -np.inf, design_map.values["decay_rate"])
 
 
 class RunUpMapKind(MapKind):
@@ -222,10 +233,9 @@ class RunUpMapKind(MapKind):
                 for j in np.argsort(-np.asarray(eps), kind="stable") for i, w in enumerate(omega_ex)
                 if not done[i, j]]
 
-    def best(self, design_map):
-        """The smallest peak near the watched critical speed among bounded run-ups."""
-        return _argmax(np.where(design_map.values["stable"] == 1, -design_map.values["peak_first_critical"],
-                                -np.inf))
+    def score(self, design_map):
+        """Minus the peak near the watched critical speed, among bounded run-ups (the smallest peak is best)."""
+        return np.where(design_map.values["stable"] == 1, -design_map.values["peak_first_critical"], -np.inf)
 
 
 def _argmax(score: np.ndarray) -> tuple[int, int] | None:
@@ -265,6 +275,10 @@ class DesignMap:
     def best(self) -> tuple[int, int] | None:
         """Grid indices of the best point by the kind's rule (:meth:`MapKind.best`)."""
         return self.kind.best(self)
+
+    def ranked(self) -> list[tuple[int, int]]:
+        """Grid indices of every qualifying point, best first (:meth:`MapKind.ranked`)."""
+        return self.kind.ranked(self)
 
     def to_xarray(self):
         import xarray as xr

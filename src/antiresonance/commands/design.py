@@ -18,6 +18,13 @@ def check_lines(design: dict) -> list[str]:
              f"{design['critical_peak_unmodulated_m'] * 1e6:.2f} µm"]
     lines += [f"  sideband at {row['speed_rad_s']:.0f} rad/s on mode {row['mode']}: {row['amplitude_m'] * 1e6:.2f} µm"
               for row in design["sidebands"]]
+    for row in design.get("candidates", []):
+        if not row["accepted"]:
+            lines.append(f"  refused Ω_ex = {row['omega_ex_rad_s']:.1f} rad/s, ε = {row['eps']:.3f} (decay rate "
+                         f"{row['decay_rate_per_s']:.4g} 1/s): " + "; ".join(row["reasons"]))
+    if design.get("constraints_met") is False:
+        lines.append(f"  NO candidate of the {len(design['candidates'])} tried passes the whole-range checks: the "
+                     "point shown is the map's best, not a recommendation (--candidates, --allow-operating-increase)")
     if design["on_range_edge"]:
         lines.append("  the optimum is ON THE EDGE of the searched Ω_ex range: widen --omega-ex-range")
     if design.get("flat_objective"):
@@ -40,6 +47,14 @@ def register(subparsers) -> None:
     parser.add_argument("--stability-speeds", type=int, default=8, metavar="N",
                         help="uniform speeds of the Floquet stability check over the run-up range, besides the "
                              "combination-resonance speeds (default 8)")
+    parser.add_argument("--objective", choices=("decay", "operating-max"), default="decay",
+                        help="decay: the largest decay rate that passes the whole-range checks (default); "
+                             "operating-max: the smallest harmonic-balance operating-range maximum among the "
+                             "--candidates best points that pass")
+    parser.add_argument("--candidates", type=int, default=5, metavar="N",
+                        help="best map points tried against the whole-range checks (default 5)")
+    parser.add_argument("--allow-operating-increase", action="store_true",
+                        help="accept a point whose operating-range maximum exceeds the unmodulated one")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--figure", metavar="FILE.png", help="write the damping curve and stability chart")
     parser.set_defaults(handler=run)
@@ -50,8 +65,8 @@ def run(args) -> int:
 
     import numpy as np
 
-    from ..analysis.design import Constraints, anti_resonance, recommend
-    from ..analysis.design_constraints import flat_objective, runup_agreement, target_mode, verify_design
+    from ..analysis.design import Constraints, WholeRange, anti_resonance, recommend
+    from ..analysis.design_constraints import flat_objective, runup_agreement, target_mode
     from ..analysis.floquet_hill import choose_basis_size
     from ..analysis.maps import at_depth
     from ..analysis.rules import rule_frequencies
@@ -78,6 +93,8 @@ def run(args) -> int:
         raise InputError("--grid", args.grid, "expected NxM, e.g. 60x8") from None
     if args.stability_speeds < 2:
         raise InputError("--stability-speeds", args.stability_speeds, "need N ≥ 2")
+    if args.candidates < 1:
+        raise InputError("--candidates", args.candidates, "need N ≥ 1")
     if n_omega < 3 or n_eps < 1:
         raise InputError("--grid", args.grid, "need N ≥ 3 and M ≥ 1")
     grid_points(args, n_omega * n_eps, "--grid", args.grid)
@@ -104,18 +121,14 @@ def run(args) -> int:
         stderr(f"basis: {problem.n_modes} {args.basis} modes (doubling: " + ", ".join(
             f"{row['modes']}: {row['decay_rate_per_s']:.4g} 1/s" for row in basis["history"]) + ")")
     n_modes, mode = problem.n_modes, problem.mode
-    with progress_bar("verification run-ups (unmodulated, design point)", not args.no_progress) as bar:
-        design = recommend(problem, constraints, n_omega, n_eps, progress=bar)
-    design_map = design.pop("map")
     output = args.output or f"{system.stations[0].name}_r"
-    step = (high - low) / max(n_omega - 1, 1)
-    point = at_depth(spec.excitation, design["eps"], design["omega_ex_rad_s"])
-    speeds = np.linspace(spec.runup.speed_start, spec.runup.speed_end, 401)
-    checks = verify_design(spec.model, point, omega, speeds, output, operating_max, (low, high, step),
-                           {"kind": args.basis if n_modes is not None else "full", "modes": n_modes,
-                            "converged": basis["converged"] if basis else n_modes is None}, n_modes, args.basis,
-                           stability_grid=args.stability_speeds, control=problem.floquet_control)
-    design.update(checks)
+    whole_range = WholeRange(np.linspace(spec.runup.speed_start, spec.runup.speed_end, 401), output,
+                             args.stability_speeds, args.allow_operating_increase, args.objective, args.candidates,
+                             {"kind": args.basis if n_modes is not None else "full", "modes": n_modes,
+                              "converged": basis["converged"] if basis else n_modes is None}, args.basis)
+    with progress_bar("verification run-ups (unmodulated, design point)", not args.no_progress) as bar:
+        design = recommend(problem, constraints, n_omega, n_eps, progress=bar, whole_range=whole_range)
+    design_map = design.pop("map")
     column = int(np.argmin(np.abs(design_map.eps - design["eps"])))
     design["flat_objective"] = flat_objective(design_map.values["decay_rate"][:, column],
                                               int(np.argmin(np.abs(design_map.omega_ex - design["omega_ex_rad_s"]))))
@@ -147,7 +160,7 @@ def run(args) -> int:
         *check_lines(design),
     ]
     emit(args, design, design_map.to_xarray(), spec, "\n".join(lines), system.parameters)
-    return 0 if f["stable"] and r["stable"] else 1
+    return 0 if f["stable"] and r["stable"] and design["constraints_met"] else 1
 
 
 def _figure(path, design_map, scan, design, rules, omega0, target) -> None:
