@@ -2,6 +2,7 @@
 
 import json
 
+import numpy as np
 import pytest
 
 from antiresonance.cli import main
@@ -47,6 +48,29 @@ def test_design_command(capsys, tmp_path):
     assert data["eps"] == pytest.approx(0.8) and 1250 < data["omega_ex_rad_s"] < 1400
     assert data["peak_reduction"] > 0.4 and data["floquet"]["stable"]
     assert data["anti_resonance"]["rule"]["rule"] == "(ω3 - ω2)/1"
+
+
+def test_design_stability_map(capsys, tmp_path):
+    """--stability-map: the Floquet stability over (speed, Ω_ex) at the chosen ε as a figure and NetCDF; the
+    Jeffcott rotor's matrices do not depend on speed, so every speed column is the same, and the row nearest
+    the recommended Ω_ex is stable."""
+    import xarray as xr
+
+    figure = tmp_path / "stability.png"
+    code = main(["design", "examples/jeffcott.toml", "--speed", "critical1", "--omega-ex-range", "960:1920",
+                 "--eps-max", "0.8", "--grid", "13x2", "--json", "--no-progress", "--stability-map", str(figure),
+                 "--stability-map-grid", "9x3", *SHORT])
+    data = json.loads(capsys.readouterr().out)
+    assert code == 0 and figure.stat().st_size > 10_000
+    chart = xr.open_dataset(figure.with_suffix(".nc"))
+    assert chart["max_real"].shape == (9, 3) and chart.attrs["eps"] == pytest.approx(data["eps"])
+    values = chart["max_real"].values
+    assert np.allclose(values, values[:, :1])
+    nearest = int(np.argmin(np.abs(chart["omega_ex"].values - data["omega_ex_rad_s"])))
+    assert values[nearest, 0] < 0
+    assert main(["design", "examples/jeffcott.toml", "--speed", "critical1", "--omega-ex-range", "960:1920",
+                 "--eps-max", "0.8", "--stability-map", str(figure), "--stability-map-grid", "9"]) == 2
+    assert "--stability-map-grid" in capsys.readouterr().err
 
 
 def test_design_bad_constraints(capsys):

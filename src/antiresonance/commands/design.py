@@ -57,6 +57,12 @@ def register(subparsers) -> None:
                         help="accept a point whose operating-range maximum exceeds the unmodulated one")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--figure", metavar="FILE.png", help="write the damping curve and stability chart")
+    parser.add_argument("--stability-map", metavar="FILE.png",
+                        help="also write the Floquet stability over (speed, Ω_ex) at the chosen ε, with the "
+                             "recommended point (--stability-map-grid points)")
+    parser.add_argument("--stability-map-grid", default="24x12", metavar="NxM",
+                        help="Ω_ex × speed points of --stability-map (default 24x12; the Ω_ex range is "
+                             "--omega-ex-range, the speeds the run-up range)")
     parser.set_defaults(handler=run)
 
 
@@ -97,6 +103,15 @@ def run(args) -> int:
         raise InputError("--candidates", args.candidates, "need N ≥ 1")
     if n_omega < 3 or n_eps < 1:
         raise InputError("--grid", args.grid, "need N ≥ 3 and M ≥ 1")
+    map_grid = None
+    if args.stability_map:
+        try:
+            map_grid = tuple(int(v) for v in args.stability_map_grid.lower().split("x"))
+        except ValueError:
+            raise InputError("--stability-map-grid", args.stability_map_grid, "expected NxM, e.g. 24x12") from None
+        if len(map_grid) != 2 or min(map_grid) < 2:
+            raise InputError("--stability-map-grid", args.stability_map_grid, "need N ≥ 2 and M ≥ 2")
+        grid_points(args, map_grid[0] * map_grid[1], "--stability-map-grid", args.stability_map_grid)
     grid_points(args, n_omega * n_eps, "--grid", args.grid)
     constraints = Constraints(low, high, args.eps_max)
     operating_max = operating_max_option(args.operating_max)
@@ -140,6 +155,8 @@ def run(args) -> int:
     if args.figure:
         _figure(args.figure, design_map, scan, design, rule_frequencies(system, n_modes=n_modes),
                 spec.model.reference_speed, target)
+    if map_grid is not None:
+        _stability_figure(args, spec, design, map_grid, (low, high), operating_max, problem, not args.no_progress)
     f, r, ref = design["floquet"], design["runup"], design["runup_reference"]
     rule = scan["rule"]
     lines = [
@@ -181,3 +198,32 @@ def _figure(path, design_map, scan, design, rules, omega0, target) -> None:
     figure.tight_layout()
     write_figure(figure, path)
     plt.close(figure)
+
+
+def _stability_figure(args, spec, design, grid, omega_ex_range, operating_max, problem, show) -> None:
+    """--stability-map: the Floquet stability over (speed, Ω_ex) at the chosen ε, its NetCDF beside the figure."""
+    from pathlib import Path
+
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    from ..analysis.design_constraints import stability_map
+    from ..analysis.maps import at_depth
+    from ..io.results import write_figure, write_netcdf
+    from ..plots.maps import stability_over_speed
+    from .common import progress_bar
+
+    omega_ex = np.linspace(*omega_ex_range, grid[0])
+    speeds = np.linspace(max(spec.runup.speed_start, 1e-3 * spec.runup.speed_end), spec.runup.speed_end, grid[1])
+    with progress_bar(f"stability map ({grid[0]} × {grid[1]} Floquet points)", show) as bar:
+        chart = stability_map(spec.model, at_depth(spec.excitation, design["eps"]), omega_ex, speeds,
+                              problem.n_modes, args.basis, problem.floquet_control)
+        if bar is not None:
+            bar(1.0)
+    figure, ax = plt.subplots(figsize=(7.5, 5.2))
+    stability_over_speed(chart, ax=ax, omega0=spec.model.reference_speed,
+                         point=(design["omega_ex_rad_s"], problem.speed), operating_max=operating_max)
+    figure.tight_layout()
+    write_figure(figure, args.stability_map)
+    plt.close(figure)
+    write_netcdf(chart.to_xarray(), Path(args.stability_map).with_suffix(".nc"))

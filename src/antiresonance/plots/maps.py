@@ -81,3 +81,37 @@ def damping_vs_omega_ex(omega_ex, curves: dict, *, ax=None, omega0: float | None
     ax.grid(True, lw=0.3)
     ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, frameon=False)
     return ax
+
+
+def stability_over_speed(stability, *, ax=None, omega0: float | None = None, point: tuple | None = None,
+                         operating_max: float | None = None, title: str = ""):
+    """A :class:`~antiresonance.analysis.design_constraints.StabilityMap`: the largest Floquet exponent real
+    part over (speed, Ω_ex) at one ε, unstable (> 0) red, stable blue, the boundary drawn; ``point`` (Ω_ex,
+    design speed) rad/s the recommended Ω_ex as a line over every speed with the design speed marked;
+    ``operating_max`` the top of the operating range (rad/s) as a vertical line."""
+    from matplotlib.colors import TwoSlopeNorm
+
+    ax = axes_or_new(ax)
+    scale = omega0 or 1.0
+    unit = "Ω0" if omega0 else "rad/s"
+    values = np.asarray(stability.max_real, dtype=float).T  # (speed, Ω_ex)
+    top = max(float(np.nanmax(np.abs(values))), 1e-12)
+    norm = TwoSlopeNorm(vcenter=0.0, vmin=min(float(np.nanmin(values)), -1e-12), vmax=max(float(np.nanmax(values)),
+                                                                                         1e-12))
+    mesh = ax.pcolormesh(stability.speeds / scale, stability.omega_ex / scale, values.T, shading="nearest",
+                         cmap="RdBu_r", norm=norm)
+    if np.nanmax(values) > 0 > np.nanmin(values) and min(values.shape) > 1:
+        ax.contour(stability.speeds / scale, stability.omega_ex / scale, values.T, levels=[0.0], colors="k",
+                   linewidths=0.8)
+    ax.figure.colorbar(mesh, ax=ax, label=f"max Re ρ (1/s), |max| = {top:.3g}")
+    if point is not None:
+        ax.axhline(point[0] / scale, color="k", ls="--", lw=1.0, label=f"recommended Ω_ex = {point[0] / scale:.3g} {unit}")
+        ax.plot([point[1] / scale], [point[0] / scale], "k*", ms=10, label="design speed")
+    if operating_max is not None:
+        ax.axvline(operating_max / scale, color="0.3", ls=":", lw=1.0, label="top of the operating range")
+    ax.set_xlabel(f"rotor speed Ω ({'Ω/Ω0, -' if omega0 else 'rad/s'})")
+    ax.set_ylabel(f"excitation frequency ({'Ω_ex/Ω0, -' if omega0 else 'rad/s'})")
+    ax.set_title(title or f"Floquet stability over speed at ε = {stability.eps:.3g} (red: unstable)", fontsize=9)
+    if point is not None or operating_max is not None:
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=3, frameon=False)
+    return ax
