@@ -1,55 +1,74 @@
-"""Write ``examples/turbine.toml``: the paper's Table 2 steam-turbine shaft line (section 4, figure 8).
+"""Write the paper's Table 2 steam-turbine shaft lines (section 4, figure 8): one rotor, two bearing variants.
 
 The paper gives totals only (mass 5500 kg, equivalent diameter 400 mm, polar moment 250 kg·m², bearing span
-3.5 m, two bearings, about 60 segments).  The shaft line below is an assumption, documented in
-``docs/turbine.md``: journals of the bearings' diameters, tapered necks, a body between the bearings whose
-diameter ``CORE_DIAMETER`` is the calibration knob (1st vertical critical 319.4 rad/s), eleven blading
-stages lumped as rings of radius ``BLADE_RADIUS`` (set so the total polar moment is 250 kg·m²), and the
-blading mass set so the total is 5500 kg.  The bearing tables are the bearing developer's Reynolds
-solution of the Table 2 2-arc bearings (``antiresonance bearing examples/bearing_table2_{1,2}.toml``, CSV
-files in ``examples/data/``).
+3.5 m, E = 210 GPa, two bearings, about 60 segments, "additional masses of blading").  The rotor below uses
+nothing else (``docs/turbine.md``, "The Table 2 turbine"):
 
-Run: ``python examples/make_turbine.py`` (rewrites examples/turbine.toml and its packaged copy
-src/antiresonance/data/turbine.toml, which ``antiresonance reproduce turbine`` reads).
+* a uniform body of about the equivalent diameter (``Variant.body_diameter``) between the two bearings (no necks, journals or
+  overhangs: the paper gives none), 60 equal segments, bearing #1 at the first station, #2 at the last;
+* the blading as added masses: the mass the body lacks to reach 5500 kg, spread uniformly along the body and
+  lumped as the paper lumps its segments (half of each segment's share at each of its two ends), each share a
+  thin ring whose radius ``blade_radius()`` makes the total polar moment 250 kg·m² (diametral = polar / 2).
+
+The calibration knob is each variant's ``body_diameter`` (Ω0 = 319.4 rad/s on its bearings); the bearings are Reynolds tables of the Table 2
+bearings (``examples/data/*.csv``, each with the command that made it), one model file per variant
+(``VARIANTS``).
+
+Run: ``python examples/make_turbine.py`` (rewrites the files of ``VARIANTS`` under examples/ and their
+packaged copies under src/antiresonance/data/, which ``antiresonance reproduce turbine`` reads).
 """
 
 from __future__ import annotations
 
 import math
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 RHO, E = 7850.0, 2.1e11
 TOTAL_MASS, POLAR, SPAN = 5500.0, 250.0, 3.5
-CORE_DIAMETER = 0.470        # m, calibrated (see docs/turbine.md)
-NECK = (0.35, 0.26)          # length, diameter of the necks between journals and body, m
-JOURNAL = {"bearing1": 0.180, "bearing2": 0.200}
-OVERHANG = {"coupling": (0.30, 0.160), "thrust": (0.35, 0.200)}  # length, diameter, m
-STAGE_SHARES = [0.6, 0.7, 0.8, 0.9, 1.0, 1.0, 1.0, 1.1, 1.2, 1.3, 1.4]  # relative blading mass, HP → LP
+SEGMENTS = 60                # equal segments over the span ("about 60", paper section 4)
 UNBALANCE_G = 2.5            # ISO 21940-11 balance quality grade G2.5, mm/s
 MAX_SERVICE_SPEED = 700.0    # rad/s, the paper's nominal speed
+OMEGA0 = 319.4               # rad/s, the paper's 1st vertical critical
+
+PAPER_BEARING_RUNUP_END = 2.85 * OMEGA0  # rad/s: variant a is unstable above 2.90 Ω0 (docs/turbine.md)
 
 
-def segments():
-    """[(length, outer diameter, divisions, end name)] from the coupling to the thrust end."""
-    core = SPAN - 2 * (NECK[0] + 0.06)  # journals: half of 0.12 m inside the span on each side
-    names = [f"stage{k}" for k in range(1, 12)]
-    names[5] = "midspan"
-    rows = [(OVERHANG["coupling"][0], OVERHANG["coupling"][1], 3, "bearing1"),
-            (0.06, JOURNAL["bearing1"], 1, ""), (NECK[0], NECK[1], 2, "")]
-    piece = core / 12
-    for k in range(12):
-        rows.append((piece, CORE_DIAMETER, 4, names[k] if k < 11 else ""))
-    rows += [(NECK[0], NECK[1], 2, ""), (0.06, JOURNAL["bearing2"], 1, "bearing2"),
-             (OVERHANG["thrust"][0], OVERHANG["thrust"][1], 3, "thrust")]
-    return rows, names
+@dataclass(frozen=True)
+class Variant:
+    """One model file: the rotor on one pair of bearing tables (``examples/data/``)."""
+
+    title: str
+    tables: tuple[str, str]
+    bearings: str              # what the bearings are, for the [[bearing]] names
+    body_diameter: float       # m, the calibration knob: Ω0 = 319.4 rad/s on these bearings
+    speed_end: float           # rad/s, end of the [runup]
 
 
-def shaft_mass_and_polar(rows):
-    mass = sum(RHO * math.pi / 4 * d**2 * length for length, d, _, _ in rows)
-    polar = sum(RHO * math.pi / 4 * d**2 * length * d**2 / 8 for length, d, _, _ in rows)
-    return mass, polar
+VARIANTS = {
+    "turbine_paper_bearing.toml": Variant(
+        "Table 2 steam turbine on the paper's bearing: 2-arc adjustable, 50° loaded sector (variant a)",
+        ("bearing1_sector50.csv", "bearing2_sector50.csv"), "2-arc adjustable, 50° loaded sector, Reynolds",
+        0.404, PAPER_BEARING_RUNUP_END),
+    "turbine.toml": Variant(
+        "Table 2 steam turbine on lemon-bore 2-arc bearings, stable to 5 Ω0 (variant b)",
+        ("bearing1_reynolds.csv", "bearing2_reynolds.csv"), "2-arc lemon bore, preload 0.75, Reynolds",
+        0.426, 5 * OMEGA0),
+}
+
+
+def body_mass_and_polar(diameter: float) -> tuple[float, float]:
+    """Mass (kg) and polar moment (kg·m²) of the bare body of ``diameter`` (m) over the span."""
+    mass = RHO * math.pi / 4 * diameter**2 * SPAN
+    return mass, mass * diameter**2 / 8
+
+
+def blade_radius(diameter: float) -> float:
+    """Radius of the thin ring each blading share is, m: total polar moment 250 kg·m²."""
+    mass, polar = body_mass_and_polar(diameter)
+    return math.sqrt((POLAR - polar) / (TOTAL_MASS - mass))
 
 
 def bearing_rows(path: Path) -> list[list[float]]:
@@ -62,50 +81,65 @@ def bearing_rows(path: Path) -> list[list[float]]:
     return rows
 
 
-def toml_text() -> str:
-    rows, names = segments()
-    shaft_mass, shaft_polar = shaft_mass_and_polar(rows)
-    blading = TOTAL_MASS - shaft_mass
-    radius = math.sqrt((POLAR - shaft_polar) / blading)
-    shares = [s / sum(STAGE_SHARES) for s in STAGE_SHARES]
+def command_of(path: Path) -> str:
+    """The ``# command = …`` comment a table carries (how to regenerate it), or ''."""
+    for line in path.read_text().splitlines():
+        if line.startswith("# command"):
+            return line.split("=", 1)[1].strip()
+    return ""
+
+
+def toml_text(variant: Variant) -> str:
+    diameter = variant.body_diameter
+    body_mass, _ = body_mass_and_polar(diameter)
+    blading, radius = TOTAL_MASS - body_mass, blade_radius(diameter)
+    share = blading / SEGMENTS  # per segment, half at each end
     unbalance = UNBALANCE_G * 1e-3 * TOTAL_MASS / MAX_SERVICE_SPEED  # kg·m (U = G m / Ω)
     out = ["# Steam-turbine shaft line of paper section 4, Table 2 (generated by examples/make_turbine.py;",
            "# every assumption in docs/turbine.md).  SI units; speeds in rad/s.", "",
-           "[model]", 'type = "shaft_line"', 'name = "Table 2 steam turbine (assumed geometry, calibrated)"', "",
-           "[rotor]", 'start = "coupling"', f"youngs_modulus = {E:.4g}", f"density = {RHO}", "gyroscopic = true",
-           "nominal_speed = 700.0", ""]
-    for length, d, div, end in rows:
-        out += ["[[segment]]", f"length = {length:.12g}", f"outer_diameter = {d:.6g}", f"divisions = {div}"]
-        if end:
-            out.append(f'end = "{end}"')
-        out.append("")
-    for name, share in zip(names, shares):
-        m = blading * share
-        out += ["[[added_mass]]  # blading stage: thin ring of radius %.3f m" % radius, f'station = "{name}"',
-                f"mass = {m:.6g}", f"polar = {m * radius**2:.6g}", f"diametral = {m * radius**2 / 2:.6g}", ""]
-    for k, name in ((1, "bearing1"), (2, "bearing2")):
-        table = bearing_rows(HERE / "data" / f"bearing{k}_reynolds.csv")
-        out += ["[[bearing]]", f'station = "{name}"', f'name = "bearing #{k} (2-arc, Reynolds)"',
+           "[model]", 'type = "shaft_line"', f'name = "{variant.title}"', "",
+           "[rotor]", 'start = "bearing1"', f"youngs_modulus = {E:.4g}", f"density = {RHO}", "gyroscopic = true",
+           "nominal_speed = 700.0", "",
+           f"# uniform body Ø{diameter * 1e3:.0f} mm over the {SPAN} m bearing span, {SEGMENTS} equal segments"]
+    for k in range(1, SEGMENTS + 1):
+        out += ["[[segment]]", f"length = {SPAN / SEGMENTS:.12g}", f"outer_diameter = {diameter:.6g}",
+                f'end = "{station_name(k)}"', ""]
+    out.append(f"# blading: {blading:.1f} kg spread uniformly along the body, {share:.4g} kg per segment, half at "
+               f"each end; thin rings of radius {radius:.4f} m (total polar moment {POLAR} kg·m²)")
+    for k in range(SEGMENTS + 1):
+        m = share * (0.5 if k in (0, SEGMENTS) else 1.0)
+        out += ["[[added_mass]]", f'station = "{station_name(k)}"', f"mass = {m:.8g}", f"polar = {m * radius**2:.8g}",
+                f"diametral = {m * radius**2 / 2:.8g}", ""]
+    for k, (name, table) in enumerate(zip(("bearing1", "bearing2"), variant.tables), start=1):
+        path = HERE / "data" / table
+        out += ["[[bearing]]", f'station = "{name}"', f'name = "bearing #{k} ({variant.bearings})"',
                 'extrapolate = "hold"   # outside the tabulated speeds: the end values (the film needs speed)',
+                f"# examples/data/{table}: {command_of(path)}",
                 "# [speed rad/s, kyy, kyz, kzy, kzz N/m, cyy, cyz, czy, czz N·s/m]", "coefficients = ["]
-        out += ["  [" + ", ".join(f"{v:.6g}" for v in row) + "]," for row in table]
+        out += ["  [" + ", ".join(f"{v:.6g}" for v in row) + "]," for row in bearing_rows(path)]
         out += ["]", ""]
     out += ["[[unbalance]]  # ISO 21940-11 G2.5 at 700 rad/s: U = G m / Ω", 'station = "midspan"',
             f"magnitude = {unbalance:.6g}", "phase_deg = 0.0", "",
-            "[excitation]", "eps = 0.0", f"omega_ex = {2.95 * 319.4:.6g}   # 2.95 Ω0", "",
-            "[runup]", "speed_start = 0.0", f"speed_end = {5 * 319.4:.6g}   # 5 Ω0", "acceleration = 10.0", "",
-            "[solver]", "points_per_period = 20.0", ""]
+            "[excitation]", "eps = 0.0", f"omega_ex = {2.95 * OMEGA0:.6g}   # 2.95 Ω0", "",
+            "[runup]", "speed_start = 0.0", f"speed_end = {variant.speed_end:.6g}   # {variant.speed_end / OMEGA0:.3g} Ω0",
+            "acceleration = 10.0", "", "[solver]", "points_per_period = 20.0", ""]
     return "\n".join(out)
 
 
+def station_name(k: int) -> str:
+    """Name of station k (0 … SEGMENTS, from bearing #1) in the generated files."""
+    return {0: "bearing1", SEGMENTS // 2: "midspan", SEGMENTS: "bearing2"}.get(k, f"s{k}")
+
+
 def main() -> int:
-    text = toml_text()
-    (HERE / "turbine.toml").write_text(text)
-    (HERE.parent / "src" / "antiresonance" / "data" / "turbine.toml").write_text(text)  # for `reproduce turbine`
-    rows, _ = segments()
-    mass, polar = shaft_mass_and_polar(rows)
-    print(f"shaft mass {mass:.0f} kg, blading {TOTAL_MASS - mass:.0f} kg, shaft polar {polar:.1f} kg m², "
-          f"segments {sum(r[2] for r in rows)}")
+    for filename, variant in VARIANTS.items():
+        text = toml_text(variant)
+        (HERE / filename).write_text(text)
+        (HERE.parent / "src" / "antiresonance" / "data" / filename).write_text(text)  # for `reproduce turbine`
+        d = variant.body_diameter
+        mass, polar = body_mass_and_polar(d)
+        print(f"{filename}: body Ø{d * 1e3:.0f} mm {mass:.0f} kg, {polar:.1f} kg m²; blading {TOTAL_MASS - mass:.0f} "
+              f"kg on rings of radius {blade_radius(d):.4f} m; {SEGMENTS} segments")
     return 0
 
 

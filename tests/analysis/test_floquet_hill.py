@@ -71,12 +71,12 @@ def test_reduced_bases_against_the_full_state():
 
 def test_turbine_full_state_exponent():
     """examples/turbine.toml (488 states) at 310 rad/s, Ω_ex = 942.23 rad/s, ε = 0.8, mode 3 (the critical):
-    σ = 55.165 1/s, which the full-state Magnus monodromy matrix (exponential midpoint rule, 64 sub-intervals)
+    σ = 53.853 1/s (55.165 on the rotor before issue 13), which the full-state Magnus monodromy matrix (exponential midpoint rule, 64 sub-intervals)
     reproduces to 0.05 % (docs/harmonic_balance.md); the default 8-mode Ritz basis is 0.48 % above it."""
     spec = load_model("examples/turbine.toml")
     system = spec.model.system(310.0)
     law = replace(spec.excitation, eps=0.8)
     hill = hill_exponent(system, law, 3)
-    assert hill.converged and hill.decay_rate == pytest.approx(55.165, rel=1e-4)
+    assert hill.converged and hill.decay_rate == pytest.approx(53.853, rel=1e-4)
     ritz = floquet(system, law, FloquetControl(basis="ritz"), 8, check_truncation=False)
     assert ritz.decay_rate_of(3) == pytest.approx(hill.decay_rate, rel=0.01)

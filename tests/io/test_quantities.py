@@ -44,7 +44,8 @@ def test_bad_quantities_name_the_key(text, unit, fragment):
 def test_a_model_file_in_units_is_the_same_model_as_in_si():
     si = load_model(TURBINE)
     units = load_model(TURBINE, ['rotor.youngs_modulus="210 GPa"', 'rotor.density="7.85 g/cm^3"',
-                                 'segment[0].length="300 mm"', 'segment[0].outer_diameter="16 cm"',
+                                 'segment[0].length="%r mm"' % (1e3 * si.source["segment"][0]["length"]),
+                                 'segment[0].outer_diameter="%r cm"' % (1e2 * si.source["segment"][0]["outer_diameter"]),
                                  'added_mass[0].mass="%r kg"' % si.source["added_mass"][0]["mass"],
                                  'unbalance[0].magnitude="%r g*m"' % (1e3 * si.source["unbalance"][0]["magnitude"]),
                                  'runup.acceleration="10 rad/s^2"', 'rotor.nominal_speed="%r rad/s"' % 700.0])

@@ -25,10 +25,10 @@ def test_indices_reach_arrays_of_tables_and_tables_are_still_created():
     assert data["segment"][3]["outer_diameter"] == 0.41 and data["segment"][0]["divisions"] == 16
     assert data["bearing"][1]["name"] == "aft" and data["solver"]["step"] == 1e-4
     assert data["newsection"] == {"key": 1}
-    assert DATA["segment"][3]["outer_diameter"] == 0.47  # the original is not touched
+    assert DATA["segment"][3]["outer_diameter"] == 0.426  # the original is not touched
     line = load_model(TURBINE, ["segment[3].outer_diameter=0.41", "segment[0].divisions=16"]).model
-    assert line.segments[0].length == pytest.approx(0.3 / 16)
-    assert line.segments[16 + 1 + 2].outer_diameter == 0.41  # 16 + 1 + 2 sub-segments before segment[3]
+    assert line.segments[0].length == pytest.approx(3.5 / 60 / 16)
+    assert line.segments[16 + 1 + 1].outer_diameter == 0.41  # 16 + 1 + 1 sub-segments before segment[3]
 
 
 def test_a_whole_array_element_can_be_replaced(tmp_path):
@@ -42,7 +42,7 @@ def test_a_whole_array_element_can_be_replaced(tmp_path):
 
 
 @pytest.mark.parametrize("override, key, fragment", [
-    ("segment[99].divisions=2", "segment[99].divisions", "the file has 18 [[segment]] (indices 0..17)"),
+    ("segment[99].divisions=2", "segment[99].divisions", "the file has 60 [[segment]] (indices 0..59)"),
     ("segment.divisions=2", "segment.divisions", "pick one, segment[0].divisions"),
     ("rotor[0].start='x'", "rotor[0].start", "not an array of tables"),
     ("rotor.start.name='x'", "rotor.start.name", "'rotor.start' is not a table"),

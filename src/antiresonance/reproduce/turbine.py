@@ -26,6 +26,7 @@ from ..analysis.ttmm import ttmm_run_up
 from ..io.model_file import load_model
 from ..io.results import with_provenance, write_figure, write_json, write_netcdf, write_text
 from . import turbine_pad_motion as pad_motion
+from . import turbine_variants
 from .comparison import comparison_markdown, comparison_row
 
 EPSILONS = (0.0, 0.4, 0.6, 0.8)
@@ -185,6 +186,9 @@ def run(out_dir: Path, progress) -> dict:
                "steady_peaks": response.peaks, "campbell_critical_speeds": camp.critical_speeds(),
                "stable": {str(k): r.stable for k, r in runs.items()}, "notes": extra,
                "pad_motion": pad_cases, "sidebands": side_rows}
+    variants = turbine_variants.run(out_dir, progress, known={"b": runs})  # variant b is this model
+    markdown += "\n" + variants["markdown"]
+    summary["variants"] = variants["results"]
     write_json(summary, out_dir / "summary.json")
     write_text(markdown, out_dir / "summary.md")
     summary["markdown"] = markdown
