@@ -93,8 +93,10 @@ def test_a_signal_stops_the_map_between_tasks_keeping_every_finished_point(clien
     handlers of before the map are back."""
     from antiresonance.errors import Interrupted
 
-    problem = replace(jeffcott, runup=RunUp(0.0, 2400.0, 50.0))  # 0.2 s a run-up
-    omega_ex, eps = np.array([5.0, 5.5, 6.0]) * OMEGA0, np.array([0.4, 0.8])
+    problem = replace(jeffcott, runup=RunUp(0.0, 2400.0, 50.0))  # about 0.1 s a run-up
+    # twelve points: after the second is on disk ten are left, ≥ 0.5 s of work on two workers, so the signal
+    # (handled within 50 ms) always arrives before the map ends
+    omega_ex, eps = np.array([5.0, 5.5, 6.0, 6.5]) * OMEGA0, np.array([0.4, 0.6, 0.8])
     path = tmp_path / "map.nc"
     before = signal.getsignal(signum)
 
@@ -106,12 +108,12 @@ def test_a_signal_stops_the_map_between_tasks_keeping_every_finished_point(clien
         run_map(RUNUP_MAP, problem, omega_ex, eps, path, client=client, progress=signalled)
     with xr.open_dataset(path) as stored:
         kept = int(stored["done"].values.sum())
-    assert 2 <= kept < 6
+    assert 2 <= kept < 12
     assert stop.value.signum == signum
-    assert stop.value.message == f"{word}; {kept} of 6 points kept in {path}, rerun the same command to resume"
+    assert stop.value.message == f"{word}; {kept} of 12 points kept in {path}, rerun the same command to resume"
     assert signal.getsignal(signum) is before
     result, computed = run_map(RUNUP_MAP, problem, omega_ex, eps, path, client=client)
-    assert computed == 6 - kept and np.isfinite(result.values["peak_first_critical"]).all()
+    assert computed == 12 - kept and np.isfinite(result.values["peak_first_critical"]).all()
 
 
 def test_existing_scheduler_by_address(client, jeffcott, tmp_path):

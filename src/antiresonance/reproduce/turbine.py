@@ -7,7 +7,7 @@ near the 1st critical for every ε), ``fig_response.png`` (steady transfer-matri
 ``fig_campbell.png``, ``fig_pad_motion.png`` (the run-ups on real pad motion, :mod:`.turbine_pad_motion`),
 NetCDF files of every result, and ``summary.md`` / ``summary.json`` against the numbers the paper gives, with
 the sideband resonances of every modulated run-up.  The model (``data/turbine.toml``, written by ``examples/make_turbine.py``) is
-calibrated on the 1st vertical critical only (core diameter); everything else follows from the assumptions
+calibrated on the 1st vertical critical only (body diameter); everything else follows from the assumptions
 in ``docs/turbine.md``.
 """
 
@@ -141,7 +141,7 @@ def run(out_dir: Path, progress) -> dict:
     reference = peak(0.0, "midspan_y")
     rows = [
         comparison_row("Ω0: 1st vertical critical (steady mid-span |y| peak)", OMEGA0, first[0], "rad/s",
-             "calibrated (core diameter)"),
+             "calibrated (body diameter)"),
         comparison_row("2nd horizontal critical / Ω0 (steady mid-span |z| peak)", PAPER["second_horizontal_over_omega0"],
              second[0] / OMEGA0, "", f"bearing 1 |z| peaks at {second_b1[0] / OMEGA0:.3f} Ω0"),
         comparison_row("1st critical mid-span |y| peak, steady response", PAPER["peak_eps0_um"], first[1] * 1e6, "µm",
