@@ -117,6 +117,8 @@ def stage(stations, batch, k, q, t1, angle):
         batch[k, 3 + 2 * s] = q[stations[s, 1]]
 
 
+# Each stepper's loop ends with the same few lines (stage, count, drain when full or last); a shared inline
+# helper returning (staged, stop) measured 95 ns/step slower on the Jeffcott kernel (150 → 245), so they stay.
 @njit(cache=True)
 def drain(rec, track, batch, count, first_step):
     """The book-keeping of the ``count`` staged steps ``first_step, first_step + 1, …`` (see the module
