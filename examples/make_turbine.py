@@ -99,7 +99,9 @@ def toml_text(variant: Variant) -> str:
            "# every assumption in docs/turbine.md).  SI units; speeds in rad/s.", "",
            "[model]", 'type = "shaft_line"', f'name = "{variant.title}"', "",
            "[rotor]", 'start = "bearing1"', f"youngs_modulus = {E:.4g}", f"density = {RHO}", "gyroscopic = true",
-           "nominal_speed = 700.0", "",
+           "nominal_speed = 700.0",
+           "# probes: the journals, the quarter points and mid-span (every station is named for its blading)",
+           "outputs = [" + ", ".join(f'"{station_name(k)}"' for k in OUTPUTS) + "]", "",
            f"# uniform body Ø{diameter * 1e3:.0f} mm over the {SPAN} m bearing span, {SEGMENTS} equal segments"]
     for k in range(1, SEGMENTS + 1):
         out += ["[[segment]]", f"length = {SPAN / SEGMENTS:.12g}", f"outer_diameter = {diameter:.6g}",
@@ -124,6 +126,9 @@ def toml_text(variant: Variant) -> str:
             "[runup]", "speed_start = 0.0", f"speed_end = {variant.speed_end:.6g}   # {variant.speed_end / OMEGA0:.3g} Ω0",
             "acceleration = 10.0", "", "[solver]", "points_per_period = 20.0", ""]
     return "\n".join(out)
+
+
+OUTPUTS = (0, SEGMENTS // 4, SEGMENTS // 2, 3 * SEGMENTS // 4, SEGMENTS)  # stations recorded by run-ups
 
 
 def station_name(k: int) -> str:

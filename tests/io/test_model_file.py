@@ -78,3 +78,25 @@ def test_table1_matrices_exactly_as_printed():
     k = model.shaft_stiffness
     assert model.bearing.stiffness.tolist() == [[1.5 * k, -10 * k], [-1 * k, 7 * k]]
     assert model.bearing.damping.tolist() == [[6.0e6, -1.9e6], [-1.5e6, 8.0e5]]
+
+
+def test_rotor_outputs_choose_the_recorded_stations(tmp_path):
+    """[rotor] outputs: the turbine names every station (each carries blading) and records five probes; the run's
+    envelope and the steady response have those stations only; an unknown name is refused naming the key."""
+    from pathlib import Path
+
+    from antiresonance.analysis.transfer_matrix import unbalance_response
+    from antiresonance.errors import InputError
+
+    turbine = Path(__file__).resolve().parents[2] / "examples" / "turbine.toml"
+    line = load_model(turbine).model
+    assert [s.name for s in line.outputs()] == ["bearing1", "s15", "midspan", "s45", "bearing2"]
+    assert sum(1 for name in line.station_names if name) == 61
+    response = unbalance_response(line, [300.0, 320.0], criticals=[])
+    assert response.station_names == ("bearing1", "s15", "midspan", "s45", "bearing2")
+    text = turbine.read_text().replace('outputs = ["bearing1"', 'outputs = ["nowhere", "bearing1"')
+    bad = tmp_path / "bad.toml"
+    bad.write_text(text)
+    with pytest.raises(InputError, match="rotor.outputs") as error:
+        load_model(bad)
+    assert "nowhere" in str(error.value)

@@ -89,6 +89,8 @@ def _property(key: Key) -> dict:
         out = _number(key)
     elif kind == "string":
         out = {"type": "string", **({"enum": list(key.choices)} if key.choices else {})}
+    elif kind == "names":
+        out = {"type": "array", "items": {"type": "string", "minLength": 1}, "minItems": 1}
     elif kind == "boolean":
         out = {"type": "boolean"}
     elif kind == "list":
@@ -240,7 +242,7 @@ def _short(value: float) -> str:
     return text.replace("e+0", "e").replace("e+", "e").replace("e-0", "e-")
 
 
-KIND_WORDS = {"number": "number", "speed": "speed", "integer": "integer", "string": "string",
+KIND_WORDS = {"number": "number", "speed": "speed", "integer": "integer", "string": "string", "names": "list of names",
               "boolean": "true or false", "list": "list of numbers", "matrix": "2×2 matrix", "rows": "rows",
               "section": "table", "tables": "array of tables", "named": "named tables",
               "geometry": "file name or table"}

@@ -75,8 +75,8 @@ def unit_text(unit: str | None) -> str:
 class Key:
     """One key of a section.
 
-    ``kind``: ``number``, ``speed`` (rad/s or a string with a unit), ``integer``, ``string``, ``boolean``,
-    ``list`` (of numbers), ``matrix`` (2×2), ``rows`` (a list of rows of ``size`` numbers, ``bounds`` on the first
+    ``kind``: ``number``, ``speed`` (rad/s or a string with a unit), ``integer``, ``string``, ``names`` (a list
+    of strings), ``boolean``, ``list`` (of numbers), ``matrix`` (2×2), ``rows`` (a list of rows of ``size`` numbers, ``bounds`` on the first
     column), ``geometry`` (a file name or an inline table of ``keys``), or a table of ``keys``: ``section``,
     ``tables`` (an array of tables), ``named`` (tables by name); the last four are handed to the reader as
     written.  ``help`` names its meaning; ``unit`` (SI, a pint expression) lets a number, or each entry of a list
@@ -148,6 +148,12 @@ def _string(value, path, key):
     return value
 
 
+def _names(value, path, key):
+    if not isinstance(value, list) or not value or not all(isinstance(v, str) and v for v in value):
+        raise InputError(path, value, "must be a non-empty list of names")
+    return tuple(value)
+
+
 def _of_type(types, allowed: str) -> Callable:
     """A converter that takes a value of ``types`` as it is and refuses anything else with ``allowed``."""
     def convert(value, path, key):
@@ -207,7 +213,7 @@ def _named(value, path, key):
 
 _CONVERTERS: dict[str, Callable] = {
     "number": lambda value, path, key: _number(value, path, key.unit), "speed": _speed, "integer": _integer,
-    "string": _string, "matrix": _matrix, "list": _list, "boolean": _of_type(bool, "must be true or false"),
+    "string": _string, "names": _names, "matrix": _matrix, "list": _list, "boolean": _of_type(bool, "must be true or false"),
     "rows": _rows, "section": _of_type(dict, "must be a table of keys"), "tables": _tables, "named": _named,
     "geometry": _of_type((str, dict), "must be a file name or an inline table of keys")}
 KINDS = tuple(_CONVERTERS)

@@ -72,6 +72,7 @@ ROTOR = {
     "gyroscopic": Key("boolean", "include the gyroscopic moments", True),
     "gravity": Key("number", "g (0: off), for the static deflection", 0.0, "m/s**2", bounds="≥ 0"),
     "nominal_speed": Key("speed", "speed of the assembled system (modes)", 0.0, bounds="≥ 0"),
+    "outputs": Key("names", "the named stations a run-up and a response record (default: every named station)"),
 }
 SEGMENT = {
     "length": Key("number", "segment length", unit="m", plausible=(1e-4, 100.0), bounds="> 0", required=True),
@@ -202,7 +203,7 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
     return ShaftLine(segments=segments, station_names=names, added_masses=tuple(added),
                      bearings=bearings, unbalances=tuple(unbalances), gyroscopic=rotor["gyroscopic"],
                      gravity=rotor["gravity"], nominal_speed=rotor["nominal_speed"],
-                     shear=rotor["shear_deformation"])
+                     shear=rotor["shear_deformation"], output_names=rotor["outputs"] or ())
 
 
 def build_shaft_line(data: dict, base: Path) -> ModelSpec:

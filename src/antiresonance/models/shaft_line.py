@@ -264,12 +264,15 @@ class ShaftLine:
     segments : tuple of Segment
         Segment k joins stations k and k+1 (already discretised, see :func:`discretise`).
     station_names : tuple of str
-        One per station; ``""`` for unnamed ones.  Named stations are the outputs (dof ``<name>_y|z|r``).
+        One per station; ``""`` for unnamed ones.  Named stations are the outputs (dof ``<name>_y|z|r``), or
+        those of them in ``output_names`` when it is given.
     added_masses, bearings, unbalances : tuples of AddedMass, StationBearing, Unbalance
     gyroscopic : bool
         Include the gyroscopic moments Ω G.
     shear : bool
         Timoshenko segments (shear deformation, module docstring); Euler-Bernoulli when False.
+    output_names : tuple of str
+        The named stations recorded as outputs (``[rotor] outputs``); empty: every named station.
     gravity : float
         g (m/s², 0 = off): the vertical static load m g of every station, for :meth:`static_deflection`.
     nominal_speed : float
@@ -285,6 +288,7 @@ class ShaftLine:
     gravity: float = 0.0
     nominal_speed: float = 0.0
     shear: bool = False
+    output_names: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "segments", tuple(self.segments))
@@ -295,6 +299,9 @@ class ShaftLine:
         named = [n for n in self.station_names if n]
         duplicate = sorted({n for n in named if named.count(n) > 1})
         require(not duplicate, "segment.end", duplicate, "station names must be unique")
+        object.__setattr__(self, "output_names", tuple(self.output_names))
+        unknown = [n for n in self.output_names if n not in named]
+        require(not unknown, "rotor.outputs", unknown, f"must name stations of the line ({', '.join(named)})")
         for group, key in ((self.added_masses, "added_mass"), (self.bearings, "bearing"),
                            (self.unbalances, "unbalance")):
             for k, item in enumerate(group):
@@ -381,9 +388,10 @@ class ShaftLine:
         return out
 
     def outputs(self) -> tuple[Station, ...]:
-        """The named stations as output :class:`Station` s (indices into q)."""
+        """The output :class:`Station` s (indices into q): the ``output_names``, or every named station."""
+        wanted = set(self.output_names) if self.output_names else None
         return tuple(Station(name, DOF_PER_STATION * k, DOF_PER_STATION * k + 1)
-                     for k, name in enumerate(self.station_names) if name)
+                     for k, name in enumerate(self.station_names) if name and (wanted is None or name in wanted))
 
     @property
     def stations(self) -> tuple[Station, ...]:
