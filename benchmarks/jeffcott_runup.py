@@ -4,7 +4,7 @@ Prints
 1. the wall time of the full run-up after warm-up (compiled kernel cached), for ε = 0 and ε = 0.8, its cost per
    step, and the ratio against a hand-specialised dense 8-state RK4 of the same problem timed here
    (:func:`dense_rk4`: the 8×8 state matrix, the unbalance force by the same rotating phasors, the orbit maxima;
-   target ≤ 1.3×), and the ratio of the ε = 0.8 run to the ε = 0 run (target ≤ 2);
+   compiled with the same FMA contraction as the package's kernels; target ≤ 1.3×), and the ratio of the ε = 0.8 run to the ε = 0 run (target ≤ 2);
 2. the speed ratio against SciPy ``solve_ivp`` (DOP853, rtol 1e-9) on the same problem over a shorter window
    through the 1st critical (200 → 270 rad/s, started on the steady orbit), at matched peak accuracy: both
    peaks are compared with a reference run at a quarter of the default step, and both must be within 1e-4.
@@ -41,7 +41,7 @@ def timed(function, repeat=3):
     return best, value
 
 
-@njit(cache=True)
+@njit(cache=True, fastmath={"contract"})
 def dense_rk4(a, f_re, f_im, omega_start, accel, h, n_steps, x, iy, iz):
     """Hand-specialised RK4 of x' = A x + [0, Re(f e^{iφ}(Ω² − iΩ̇))] (dense A, e^{iφ} advanced by rotations as
     the package's kernel does); returns the largest r² of station (iy, iz).  The baseline of the benchmark."""

@@ -78,33 +78,31 @@ def ring_samples(recorder: Recorder, steps: int) -> np.ndarray:
 
 
 @njit(cache=True, inline="always")
-def _track(track, s, c, value):
-    """Running revolution maximum of one (squared) signal with parabolic refinement."""
-    a, b = track[s, c, 2], track[s, c, 1]
-    if b >= a and b >= value:
-        curvature = 2.0 * b - a - value
-        peak = b + (a - value) * (a - value) / (8.0 * curvature) if curvature > 0.0 else b
-        if peak > track[s, c, 0]:
-            track[s, c, 0] = peak
-    if value > track[s, c, 0]:
-        track[s, c, 0] = value
-    track[s, c, 2] = b
-    track[s, c, 1] = value
+def _tracked(peak, previous, before, value):
+    """One sample of a running revolution maximum with parabolic refinement: (peak, previous, before) of the
+    squared signal after ``value``."""
+    if previous >= before and previous >= value:
+        curvature = 2.0 * previous - before - value
+        top = previous + (before - value) * (before - value) / (8.0 * curvature) if curvature > 0.0 else previous
+        if top > peak:
+            peak = top
+    if value > peak:
+        peak = value
+    return peak, value, previous
 
 
-@njit(cache=True, inline="always")
-def _close_revolution(track, counters, envelope, times, t):
-    """End the current revolution at time t: its maxima (squared in ``track``) go to the envelope as
-    amplitudes and the trackers restart (nothing is written once the envelope is full)."""
-    rev = int(counters[REVOLUTIONS])
-    for s in range(track.shape[0]):
+@njit(cache=True)
+def flush(rec, t):
+    """Write the partial last revolution (ending at time t) to the envelope."""
+    rev = int(rec.counters[REVOLUTIONS])
+    for s in range(rec.track.shape[0]):
         for c in range(3):
-            if rev < envelope.shape[0]:
-                envelope[rev, s, c] = math.sqrt(track[s, c, 0])
-            track[s, c, 0] = 0.0
-    if rev < envelope.shape[0]:
-        times[rev] = t
-        counters[REVOLUTIONS] = rev + 1
+            if rev < rec.envelope.shape[0]:
+                rec.envelope[rev, s, c] = math.sqrt(rec.track[s, c, 0])
+            rec.track[s, c, 0] = 0.0
+    if rev < rec.envelope.shape[0]:
+        rec.times[rev] = t
+        rec.counters[REVOLUTIONS] = rev + 1
 
 
 @njit(cache=True, inline="always")
@@ -123,51 +121,77 @@ def stage(stations, batch, k, q, t1, angle):
 def drain(rec, track, batch, count, first_step):
     """The book-keeping of the ``count`` staged steps ``first_step, first_step + 1, …`` (see the module
     docstring); ``track`` is the stepper's working copy of ``rec.track``.  The index of the step at which the run
-    stops, or −1 when it goes on."""
+    stops, or −1 when it goes on.
+
+    Station by station over the batch, the trackers held in local variables (stepping through the samples
+    with every station's trackers in memory cost about as much as the RK4 step of a small rotor): first the
+    step that stops the run, if any, and the revolution ends before it, then each station's maxima."""
     ns = rec.stations.shape[0]
     limit_sq = rec.limit * rec.limit
+    counters = rec.counters
+    stop = -1
+    for k in range(count):
+        for s in range(ns):
+            y, z = batch[k, 2 + 2 * s], batch[k, 3 + 2 * s]
+            if not y * y + z * z <= limit_sq:
+                stop = k
+        if stop >= 0:
+            break
+    used = count if stop < 0 else stop + 1  # samples whose maxima count (the stopping one too)
+    ends = np.empty(count, dtype=np.int64)  # samples closing a revolution (not the stopping one)
+    n_ends = 0
+    for k in range(used if stop < 0 else stop):
+        angle = batch[k, 1]
+        if angle >= counters[NEXT_ANGLE]:
+            ends[n_ends] = k
+            n_ends += 1
+            while counters[NEXT_ANGLE] <= angle:
+                counters[NEXT_ANGLE] += 2.0 * math.pi
+    rev = int(counters[REVOLUTIONS])
+    room = rec.envelope.shape[0]
+    for s in range(ns):
+        py, qy, by = track[s, 0, 0], track[s, 0, 1], track[s, 0, 2]
+        pz, qz, bz = track[s, 1, 0], track[s, 1, 1], track[s, 1, 2]
+        pr, qr, br = track[s, 2, 0], track[s, 2, 1], track[s, 2, 2]
+        e = 0
+        for k in range(used):
+            y, z = batch[k, 2 + 2 * s], batch[k, 3 + 2 * s]
+            py, qy, by = _tracked(py, qy, by, y * y)
+            pz, qz, bz = _tracked(pz, qz, bz, z * z)
+            pr, qr, br = _tracked(pr, qr, br, y * y + z * z)
+            if e < n_ends and ends[e] == k:
+                if rev + e < room:
+                    rec.envelope[rev + e, s, 0] = math.sqrt(py)
+                    rec.envelope[rev + e, s, 1] = math.sqrt(pz)
+                    rec.envelope[rev + e, s, 2] = math.sqrt(pr)
+                py = pz = pr = 0.0
+                e += 1
+        track[s, 0, 0], track[s, 0, 1], track[s, 0, 2] = py, qy, by
+        track[s, 1, 0], track[s, 1, 1], track[s, 1, 2] = pz, qz, bz
+        track[s, 2, 0], track[s, 2, 1], track[s, 2, 2] = pr, qr, br
+    for e in range(n_ends):
+        if rev + e < room:
+            rec.times[rev + e] = batch[ends[e], 0]
+            counters[REVOLUTIONS] = rev + e + 1
     mask = (1 << rec.ring_shift) - 1
     every = rec.history_every
-    counters = rec.counters
-    for k in range(count):
+    for k in range(used):
         step = first_step + k
-        over = False
-        for s in range(ns):
-            y = batch[k, 2 + 2 * s]
-            z = batch[k, 3 + 2 * s]
-            y2 = y * y
-            z2 = z * z
-            _track(track, s, 0, y2)
-            _track(track, s, 1, z2)
-            _track(track, s, 2, y2 + z2)
-            if not y2 + z2 <= limit_sq:
-                over = True
         if (step + 1) & mask == 0:
             row = (((step + 1) >> rec.ring_shift) - 1) & (RING - 1)
             rec.ring[row, 0] = batch[k, 0]
             for c in range(2 * ns):
                 rec.ring[row, 1 + c] = batch[k, 2 + c]
-        if over:
-            status = STATUS_AMPLITUDE_LIMIT
-            for c in range(2 * ns):
-                if not math.isfinite(batch[k, 2 + c]):
-                    status = STATUS_NOT_FINITE
-            counters[STATUS] = status
-            return step
-        if every > 0 and (step + 1) % every == 0:
+        if k != stop and every > 0 and (step + 1) % every == 0:
             row = (step + 1) // every - 1
             if row < rec.history.shape[0]:
                 for c in range(2 * ns):
                     rec.history[row, c] = batch[k, 2 + c]
-        angle = batch[k, 1]
-        if angle >= counters[NEXT_ANGLE]:
-            _close_revolution(track, counters, rec.envelope, rec.times, batch[k, 0])
-            while counters[NEXT_ANGLE] <= angle:
-                counters[NEXT_ANGLE] += 2.0 * math.pi
+    if stop >= 0:
+        status = STATUS_AMPLITUDE_LIMIT
+        for c in range(2 * ns):
+            if not math.isfinite(batch[stop, 2 + c]):
+                status = STATUS_NOT_FINITE
+        counters[STATUS] = status
+        return first_step + stop
     return -1
-
-
-@njit(cache=True)
-def flush(rec, t):
-    """Write the partial last revolution (ending at time t) to the envelope."""
-    _close_revolution(rec.track, rec.counters, rec.envelope, rec.times, t)
