@@ -89,6 +89,14 @@ def command_of(path: Path) -> str:
     return ""
 
 
+def clearance_of(table: Path) -> float:
+    """The radial (set) clearance, m, of the bearing file a table's ``# command`` was computed from."""
+    import tomllib
+
+    source = next(word for word in command_of(table).split() if word.endswith(".toml"))
+    return float(tomllib.loads((HERE.parent / source).read_text())["bearing"]["clearance"])
+
+
 def toml_text(variant: Variant) -> str:
     diameter = variant.body_diameter
     body_mass, _ = body_mass_and_polar(diameter)
@@ -115,6 +123,7 @@ def toml_text(variant: Variant) -> str:
     for k, (name, table) in enumerate(zip(("bearing1", "bearing2"), variant.tables), start=1):
         path = HERE / "data" / table
         out += ["[[bearing]]", f'station = "{name}"', f'name = "bearing #{k} ({variant.bearings})"',
+                f"clearance = {clearance_of(path):.6g}   # m, radial (set) clearance: a run-up stops at it",
                 'extrapolate = "hold"   # outside the tabulated speeds: the end values (the film needs speed)',
                 f"# examples/data/{table}: {command_of(path)}",
                 "# [speed rad/s, kyy, kyz, kzy, kzz N/m, cyy, cyz, czy, czz N·s/m]", "coefficients = ["]

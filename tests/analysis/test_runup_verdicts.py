@@ -127,3 +127,23 @@ def test_amplitude_limit_is_validated():
     for bad in (0.0, -1e-5, float("nan"), float("inf")):
         with pytest.raises(InputError):
             RunUp(0.0, 100.0, 1.0, amplitude_limit=bad)
+
+
+def test_a_run_stops_at_a_bearing_clearance_and_says_so():
+    """A shaft-line bearing with a radial clearance: the run-up stops the first step its journal orbit passes
+    it (here 2 µm, below the steady orbit at the bearing), with the station and the clearance in the words and
+    the verdict "amplitude limit"; without the clearance the same run is stable."""
+    from dataclasses import replace as swap
+
+    from builders import make_rotor
+
+    line = make_rotor()
+    runup = RunUp(100.0, 500.0, 200.0)
+    free = ttmm_run_up(line, Excitation(), runup)
+    assert free.stable and np.max(free.curves()["left_r"]) > 2e-6
+    tight = swap(line, bearings=(swap(line.bearings[0], clearance=2e-6), line.bearings[1]))
+    result = ttmm_run_up(tight, Excitation(), runup)
+    assert not result.stable and result.verdict == "amplitude limit"
+    assert "bearing clearance: the orbit at left passed its radial clearance 2 µm" in result.message
+    crossing = free.speeds[np.argmax(free.curves()["left_r"] > 2e-6)]
+    assert result.speeds[-1] == pytest.approx(crossing, abs=2 * runup.acceleration * 2 * np.pi / crossing + 1.0)

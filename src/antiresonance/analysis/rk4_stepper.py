@@ -96,6 +96,11 @@ class AssembledRK4:
         return np.array([[s.iy, s.iz] for s in self.system.stations], dtype=np.int64).reshape(-1, 2)
 
     @property
+    def clearances(self) -> np.ndarray:
+        """No clearance is known to an assembled system: inf at every station."""
+        return np.full(len(self.system.stations), np.inf)
+
+    @property
     def parameters(self) -> dict:
         return dict(self.system.parameters)
 

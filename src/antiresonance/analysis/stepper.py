@@ -163,7 +163,8 @@ class Stepper(Protocol):
     must not change it.
 
     **Reports**: ``station_names`` and ``stations`` (the (ns, 2) indices of y and z of each output station in
-    the displacement vector it stages); ``parameters`` of the model; its step (:meth:`step`, the
+    the displacement vector it stages); ``clearances`` (ns,) the radial clearance at each (m, inf where none is
+    known: the run stops when an orbit passes it); ``parameters`` of the model; its step (:meth:`step`, the
     step rule applied to it, with a description); the steady response (:meth:`steady`); the largest step at
     which it is stable (:meth:`stable_step`, inf if unconditionally stable); the largest real part of the
     system's eigenvalues at a speed (:meth:`growth_rate`, the frozen-coefficient verdict); and its ``name``.
@@ -172,6 +173,7 @@ class Stepper(Protocol):
     name: str
     station_names: tuple[str, ...]
     stations: np.ndarray
+    clearances: np.ndarray
     parameters: dict
 
     def step(self, excitation, runup: RunUp, control: StepControl) -> tuple[float, dict]: ...

@@ -8,7 +8,9 @@ the :class:`RunUpResult`, built complete.
 The verdict.  A run stops and is reported as not stable
 
 * when an orbit radius passes ``GROWTH_LIMIT`` (1000) times the largest steady amplitude over the run's speed
-  range, or the run-up's ``amplitude_limit`` (a clearance), whichever is smaller (checked every step);
+  range, the run-up's ``amplitude_limit``, or, at a bearing station, the bearing's radial clearance
+  (the stepper's ``clearances``), whichever is smallest (checked every step; the words name the station and
+  the clearance);
 * when the motion grows without a steady cause: the envelope (its maximum per ``BLOCK`` = 4 revolutions) rises
   over ``WHIRL_BLOCKS`` (6) blocks in a row and ends above ``WHIRL_RATIO`` (10) times the steady (unmodulated)
   response at that speed, floored at 5% of its largest (checked
@@ -32,7 +34,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..solvers.envelope import REVOLUTIONS, STATUS, STATUS_NOT_FINITE, STATUS_OK, flush, new_recorder, ring_samples
+from ..solvers.envelope import (REVOLUTIONS, STATUS, STATUS_NOT_FINITE, STATUS_OK, STOP_STATION, flush, new_recorder,
+                                ring_samples)
 from ..units import to_rpm
 from .peaks import peaks_near
 from .stepper import RunUp, StepControl, Steady, Stepper, forcing_frequencies
@@ -148,6 +151,7 @@ def integrate(stepper: Stepper, excitation, runup: RunUp, control: StepControl =
     limit = GROWTH_LIMIT * scale if scale > 0 else np.inf
     if runup.amplitude_limit is not None:
         limit = min(limit, runup.amplitude_limit)
+    limit = np.minimum(limit, stepper.clearances)  # per station: a bearing's clearance where one is known
     hist_every = 0 if not history_interval else max(1, round(history_interval / h))
     fastest = max(*forcing_frequencies(excitation, runup), rule.get("omega_max_rad_s", math.inf))
     ring_every = math.floor(2 * math.pi / (RING_SAMPLES_PER_PERIOD * fastest * h))  # every step for a fixed h
@@ -309,7 +313,12 @@ def _verdict(stepper, excitation, runup, recorder, steps, steady, times, envelop
         words += f"; largest eigenvalue real part {stepper.growth_rate(running):.3g} 1/s at Ω = {running:.1f} rad/s"
     if whirl is not None:
         return "unstable", (f"unstable: {words}, {whirl['ratio']:.3g}× the steady response"), growth
-    limit = recorder.limit
+    stopper = int(recorder.counters[STOP_STATION])
+    limit = float(recorder.limits[stopper]) if stopper >= 0 else math.inf
+    if status != STATUS_NOT_FINITE and stopper >= 0 and limit == stepper.clearances[stopper]:
+        growth["station"] = stepper.station_names[stopper]
+        return "amplitude limit", (f"bearing clearance: the orbit at {stepper.station_names[stopper]} passed its "
+                                   f"radial clearance {limit * 1e6:.4g} µm at Ω = {running:.1f} rad/s; {words}"), growth
     if status != STATUS_NOT_FINITE and runup.amplitude_limit is not None and limit == runup.amplitude_limit:
         return "amplitude limit", (f"amplitude limit: an orbit radius passed amplitude_limit = {limit:.3g} m at"
                                    f" Ω = {running:.1f} rad/s; {words}"), growth

@@ -108,6 +108,10 @@ class TransferNewmark:
         return np.array([[s.iy, s.iz] for s in self.line.outputs()], dtype=np.int64).reshape(-1, 2)
 
     @property
+    def clearances(self) -> np.ndarray:
+        return self.line.output_clearances()
+
+    @property
     def parameters(self) -> dict:
         return self.line.parameters()
 

@@ -75,6 +75,9 @@ BEARING = {
                 unit="N", size=2),
     "speeds": Key("section", "speeds of a geometry's table", keys=SPEEDS),
     "grid": Key("section", "Reynolds grid of a geometry (default the bearing file's [grid])", keys=bearing_file.GRID),
+    "clearance": Key("number", "radial (set) clearance: a run-up stops when the orbit here passes it (default: "
+                               "a geometry's own clearance, else none)", unit="m", plausible=(1e-6, 1e-2),
+                     bounds="> 0"),
     "extrapolate": Key("string", "outside a table's speeds: an error, or hold the end values (default error; "
                                  "hold for a geometry)", choices=EXTRAPOLATION),
     "excitation": Key("section", "this bearing's own pad motion; every moving bearing moves at the same Ω_ex",
@@ -112,11 +115,13 @@ def _geometry(item: dict, values: dict, path: str, base: Path, run: tuple[float,
     grid_speeds = bearing_file.parse_speed_range(start, stop, speeds["count"], f"{path}.speeds")
     extrapolate = values["extrapolate"] or "hold"
     table, _ = cached_table(geometry, load, grid, grid_speeds, extrapolate)
-    return table
+    return table, geometry.clearance
 
 
-def _source(item: dict, values: dict, path: str, base: Path, run: tuple[float, float]) -> tuple[str, object]:
-    """(the key that gives it, the bearing) of one ``[[bearing]]``: exactly one of :data:`SOURCES`."""
+def _source(item: dict, values: dict, path: str, base: Path,
+            run: tuple[float, float]) -> tuple[str, object, float | None]:
+    """(the key that gives it, the bearing, its clearance) of one ``[[bearing]]``: exactly one of
+    :data:`SOURCES`; the clearance is the ``clearance`` key's, else a geometry's own, else None."""
     given = [key for key in SOURCES if key in item]
     if "damping" in item and "stiffness" not in given:
         given.append("stiffness")
@@ -137,15 +142,18 @@ def _source(item: dict, values: dict, path: str, base: Path, run: tuple[float, f
             raise InputError(f"{path}.{missing}", None, "required: " + BEARING[missing].help)
         if values["extrapolate"] is not None:
             raise InputError(f"{path}.extrapolate", values["extrapolate"], "a constant bearing holds at every speed")
-        return source, LinearBearing(np.array(values["stiffness"]), np.array(values["damping"]), name)
+        return source, LinearBearing(np.array(values["stiffness"]), np.array(values["damping"]), name), \
+            values["clearance"]
     if source == "coefficients":
         return source, under(path, SpeedTable.from_rows, rows=values["coefficients"], name=name,
-                             extrapolate=values["extrapolate"] or "error")
+                             extrapolate=values["extrapolate"] or "error"), values["clearance"]
+    clearance = values["clearance"]
     if source == "table":
         table = read_bearing_table(base / values["table"], values["extrapolate"] or "error", f"{path}.table")
     else:
-        table = _geometry(item, values, path, base, run)
-    return source, table if table.name and not values["name"] else replace(table, name=name)
+        table, own = _geometry(item, values, path, base, run)
+        clearance = own if clearance is None else clearance
+    return source, table if table.name and not values["name"] else replace(table, name=name), clearance
 
 
 def _check_range(bearing, path: str, run: tuple[float, float], nominal: float) -> None:
@@ -159,8 +167,8 @@ def _check_range(bearing, path: str, run: tuple[float, float], nominal: float) -
 
 
 def station_bearings(data: dict, base: Path, run: tuple[float, float], nominal: float) -> list[tuple]:
-    """(station, bearing, own excitation section or None) of each ``[[bearing]]`` of ``data`` (files relative
-    to ``base``), checked against the run's speeds ``run`` = (start, end) and ``nominal`` (rad/s).  An own
+    """(station, bearing, own excitation section or None, clearance or None) of each ``[[bearing]]`` of ``data``
+    (files relative to ``base``), checked against the run's speeds ``run`` = (start, end) and ``nominal`` (rad/s).  An own
     excitation section is the bearing's ``[bearing.excitation]`` over the model's ``[excitation]``."""
     items = data.get("bearing") or []
     default = data.get("excitation") if isinstance(data.get("excitation"), dict) else {}
@@ -168,7 +176,8 @@ def station_bearings(data: dict, base: Path, run: tuple[float, float], nominal: 
     for k, item in enumerate(items):
         path = f"bearing[{k}]"
         values = check_section(item, BEARING, path)
-        source, bearing = _source(item, values, path, base, run)
+        source, bearing, clearance = _source(item, values, path, base, run)
         _check_range(bearing, f"{path}.{source}", run, nominal)
-        out.append((values["station"], bearing, {**default, **item["excitation"]} if "excitation" in item else None))
+        out.append((values["station"], bearing, {**default, **item["excitation"]} if "excitation" in item else None,
+                    clearance))
     return out

@@ -166,8 +166,8 @@ def _disk(raw: dict, values: dict, density: float, known: dict[str, Material], p
                  width=values["width"], density=density, inner_diameter=values["inner_diameter"])
 
 
-def _station_bearing(station: str, bearing, own: dict | None) -> StationBearing:
-    return StationBearing(station, bearing, None if own is None else common.excitation_section(own))
+def _station_bearing(station: str, bearing, own: dict | None, clearance: float | None) -> StationBearing:
+    return StationBearing(station, bearing, None if own is None else common.excitation_section(own), clearance)
 
 
 def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | None = None) -> ShaftLine:
@@ -194,9 +194,10 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
     if run is None:
         runup = common.runup(data.get("runup"))
         run = (runup.speed_start, runup.speed_end)
-    bearings = tuple(under(f"bearing[{k}]", _station_bearing, station=station, bearing=bearing, own=own)
-                     for k, (station, bearing, own) in enumerate(station_bearings(data, base, run,
-                                                                                   rotor["nominal_speed"])))
+    bearings = tuple(under(f"bearing[{k}]", _station_bearing, station=station, bearing=bearing, own=own,
+                           clearance=clearance)
+                     for k, (station, bearing, own, clearance) in enumerate(station_bearings(data, base, run,
+                                                                                              rotor["nominal_speed"])))
     unbalances = [under(f"unbalance[{k}]", Unbalance, station=row["station"], magnitude=row["magnitude"],
                         phase=math.radians(row["phase_deg"]))
                   for k, row in enumerate(_rows(data, "unbalance"))]

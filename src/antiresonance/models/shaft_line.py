@@ -181,15 +181,20 @@ class StationBearing:
     """A bearing (any :class:`~antiresonance.bearings.protocol.Bearing`) supporting the shaft at a station.
 
     ``excitation``: this bearing's own periodic law (its pads' motion); ``None`` takes the run's excitation
-    (see :mod:`antiresonance.bearings.periodic`)."""
+    (see :mod:`antiresonance.bearings.periodic`).  ``clearance``: its radial (set) clearance, m, the orbit
+    radius a run-up stops at (None: not known)."""
 
     station: str
     bearing: Bearing
     excitation: Excitation | None = None
+    clearance: float | None = None
 
     def __post_init__(self) -> None:
         require(isinstance(self.bearing, Bearing), "bearing", type(self.bearing).__name__,
                 "must be a bearing: LinearBearing, SpeedTable or FluidFilmBearing")
+        if self.clearance is not None:
+            require(math.isfinite(self.clearance) and self.clearance > 0, "bearing.clearance", self.clearance,
+                    "must be a radial clearance > 0 m")
 
     @classmethod
     def from_rows(cls, station: str, rows, name: str = "", extrapolate: str = "error") -> "StationBearing":
@@ -397,6 +402,11 @@ class ShaftLine:
     def stations(self) -> tuple[Station, ...]:
         """The output stations (:meth:`outputs`)."""
         return self.outputs()
+
+    def output_clearances(self) -> np.ndarray:
+        """(output station,) radial clearance of the bearing at each output station, m (inf: none known)."""
+        known = {b.station: b.clearance for b in self.bearings if b.clearance is not None}
+        return np.array([known.get(s.name, math.inf) for s in self.outputs()], dtype=float)
 
     @property
     def dof_names(self) -> list[str]:

@@ -15,7 +15,8 @@ and C alike, at the study's Ω_ex), the decay rate σ = −Re ρ of the target m
    the modulated σ; the peak reduction ≈ 1 − σ0/σ (the peak of a slowly passed resonance scales as 1/σ),
    beside the curve with the added damping Δσ held at its nominal value (fixed coupling).
 
-Writes ``fig_mechanism_{name}.png``, ``mechanism.json`` and ``summary.md``.
+For the Jeffcott rotor and both turbine variants (``reproduce/turbine_variants.py``).  Writes
+``fig_mechanism_{jeffcott,turbine_b,turbine_a}.png``, ``mechanism.json`` and ``summary.md``.
 """
 
 from __future__ import annotations
@@ -178,22 +179,25 @@ def run(out_dir: Path, progress) -> dict:
     import matplotlib.pyplot as plt
 
     from .jeffcott import model_path as jeffcott_path
-    from .turbine import OMEGA0, model_path as turbine_path
+    from .turbine import OMEGA0
+    from .turbine_variants import model_path as turbine_path
 
     out_dir.mkdir(parents=True, exist_ok=True)
     results = []
     jeffcott = load_model(jeffcott_path())
-    turbine = load_model(turbine_path())
-    cases = [("Jeffcott rotor", jeffcott.model.system(), jeffcott.excitation.omega_ex, jeffcott.model.omega0,
-              (2, 3), None),
-             ("turbine", turbine.model.system(OMEGA0), turbine.excitation.omega_ex, OMEGA0, (4, 8, 16, 32), 16)]
-    for name, system, omega_ex, omega0, sizes, sweep_size in cases:
+    cases = [("Jeffcott rotor", "jeffcott", jeffcott.model.system(), jeffcott.excitation.omega_ex,
+              jeffcott.model.omega0, (2, 3), None)]
+    for variant, label in (("b", "turbine (variant b, lemon bore)"), ("a", "turbine (variant a, paper's bearing)")):
+        turbine = load_model(turbine_path(variant))
+        cases.append((label, f"turbine_{variant}", turbine.model.system(OMEGA0), turbine.excitation.omega_ex, OMEGA0,
+                      (4, 8, 16, 32), 16))
+    for name, tag, system, omega_ex, omega0, sizes, sweep_size in cases:
         with progress(f"mechanism: {name}") as bar:
             results.append(study(name, system, omega_ex, omega0, sizes, sweep_size))
             if bar is not None:
                 bar(1.0)
         fig = figure(results[-1])
-        write_figure(fig, out_dir / f"fig_mechanism_{name.split()[0].lower()}.png")
+        write_figure(fig, out_dir / f"fig_mechanism_{tag}.png")
         plt.close(fig)
     markdown = _markdown(results)
     write_json({"cases": results}, out_dir / "mechanism.json")

@@ -10,7 +10,8 @@ into the step loop it cost about as much as the RK4 step of the Jeffcott rotor).
   the squares) around each sampled maximum, so the envelope is not limited by the sampling of the step;
 * stops the run at the first step (nothing after it is recorded; the stepper's own state may have gone on by up
   to ``BATCH`` − 1 steps), with status :data:`STATUS_AMPLITUDE_LIMIT` (or :data:`STATUS_NOT_FINITE` when a
-  displacement is no longer a finite number), when some r exceeds the :class:`Recorder`'s ``limit``;
+  displacement is no longer a finite number), when some station's r exceeds its ``limits`` entry (the station
+  is kept in the counters);
 * writes the history (every ``history_every`` steps) and a ring of the last :data:`RING` samples taken every
   :math:`2^{ring\_shift}` steps (time, then y and z of every station), from which the driver measures the
   frequency and growth rate of a growing motion.
@@ -30,7 +31,7 @@ from numba import njit
 STATUS_OK, STATUS_AMPLITUDE_LIMIT, STATUS_NOT_FINITE = 0, 1, 2
 RING = 4096  # samples in the ring of recent displacements (a power of two)
 BATCH = 64  # steps a stepper stages before the book-keeping runs on them
-REVOLUTIONS, NEXT_ANGLE, STATUS = range(3)  # entries of Recorder.counters
+REVOLUTIONS, NEXT_ANGLE, STATUS, STOP_STATION = range(4)  # entries of Recorder.counters
 
 
 class Recorder(NamedTuple):
@@ -38,10 +39,10 @@ class Recorder(NamedTuple):
 
     ``stations`` (ns, 2) int indices of y and z of each output station in the stepper's displacement vector;
     ``track`` (ns, 3, 3) the revolution trackers [max, previous sample, sample before it] of y², z², r²;
-    ``counters`` (3,) [revolutions written, angle of the next revolution end (rad), status]; ``envelope`` (n_rev, ns, 3) m and ``times`` (n_rev,) s of each
+    ``counters`` (4,) [revolutions written, angle of the next revolution end (rad), status, the station that stopped the run]; ``envelope`` (n_rev, ns, 3) m and ``times`` (n_rev,) s of each
     revolution's end; ``history`` (n_hist, 2 ns) m, one row every ``history_every`` steps (0: none);
-    ``ring`` (RING, 1 + 2 ns) [t, y_1, z_1, …], sample k after step (k + 1) 2^ring_shift − 1; ``limit`` the
-    amplitude limit, m.  Nothing but the trackers is written at most steps (a store per step to a shared
+    ``ring`` (RING, 1 + 2 ns) [t, y_1, z_1, …], sample k after step (k + 1) 2^ring_shift − 1; ``limits`` (ns,)
+    the orbit radius each station must stay below, m.  Nothing but the trackers is written at most steps (a store per step to a shared
     counter costs as much as the RK4 step of a small rotor)."""
 
     stations: np.ndarray
@@ -53,19 +54,20 @@ class Recorder(NamedTuple):
     history_every: int
     ring: np.ndarray
     ring_shift: int
-    limit: float
+    limits: np.ndarray
 
 
 def new_recorder(stations: np.ndarray, revolutions: int, history_rows: int, history_every: int,
-                 ring_every: int, limit: float) -> Recorder:
+                 ring_every: int, limit) -> Recorder:
     """An empty :class:`Recorder` for ``revolutions`` revolutions and ``history_rows`` history rows, with a
-    ring sample every ``ring_every`` steps or the power of two below."""
+    ring sample every ``ring_every`` steps or the power of two below; ``limit`` (m) one orbit radius for every
+    station or one per station."""
     ns = stations.shape[0]
     return Recorder(np.ascontiguousarray(stations, dtype=np.int64), np.zeros((ns, 3, 3)),
-                    np.array([0.0, 2.0 * math.pi, STATUS_OK]), np.zeros((revolutions, ns, 3)),
+                    np.array([0.0, 2.0 * math.pi, STATUS_OK, -1.0]), np.zeros((revolutions, ns, 3)),
                     np.zeros(revolutions), np.zeros((history_rows, 2 * ns)), int(history_every),
                     np.zeros((RING, 1 + 2 * ns)), max(0, int(math.floor(math.log2(max(1, ring_every))))),
-                    float(limit))
+                    np.array(np.broadcast_to(np.asarray(limit, dtype=float), (ns,))))
 
 
 def ring_samples(recorder: Recorder, steps: int) -> np.ndarray:
@@ -127,14 +129,15 @@ def drain(rec, track, batch, count, first_step):
     with every station's trackers in memory cost about as much as the RK4 step of a small rotor): first the
     step that stops the run, if any, and the revolution ends before it, then each station's maxima."""
     ns = rec.stations.shape[0]
-    limit_sq = rec.limit * rec.limit
+    limits = rec.limits
     counters = rec.counters
     stop = -1
     for k in range(count):
         for s in range(ns):
             y, z = batch[k, 2 + 2 * s], batch[k, 3 + 2 * s]
-            if not y * y + z * z <= limit_sq:
+            if not y * y + z * z <= limits[s] * limits[s] and stop < 0:
                 stop = k
+                counters[STOP_STATION] = s
         if stop >= 0:
             break
     used = count if stop < 0 else stop + 1  # samples whose maxima count (the stopping one too)

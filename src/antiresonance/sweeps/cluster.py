@@ -19,7 +19,9 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
     ``workers`` ≥ 1 worker processes (default one per core), one thread each (the kernels are single-threaded
     Numba), without the workers' statistical profiler (it samples every task's stack every 10 ms, CPU the
     sweep's own tasks need when there is one worker per core), their logs below errors silenced (a task
-    cancelled by a stop is no warning).  Closed on exit, within :data:`CLOSE_TIMEOUT` s per step."""
+    cancelled by a stop is no warning).  Closed on exit, within :data:`CLOSE_TIMEOUT` s per step.  Never the
+    process's default client: the tasks are submitted to it explicitly, and a default client (even one whose
+    connection failed) would make every later NetCDF write of the process take a lock from that scheduler."""
     require(workers is None or (isinstance(workers, int) and workers >= 1), "--workers", workers,
             "must be an integer ≥ 1 (worker processes)")
     import dask
@@ -28,7 +30,7 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
     if scheduler:
         with dask.config.set({"distributed.comm.timeouts.connect": f"{CONNECT_TIMEOUT}s"}):
             try:
-                client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT}s")
+                client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT}s", set_as_default=False)
             except (OSError, TimeoutError) as error:
                 raise InputError("--scheduler", scheduler, f"no Dask scheduler answered within {CONNECT_TIMEOUT:g} s "
                                                            f"({type(error).__name__}): start one or check the "
@@ -46,7 +48,7 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
                                    silence_logs=logging.ERROR)
         client = None
         try:
-            client = Client(cluster)
+            client = Client(cluster, set_as_default=False)
             yield client
         finally:
             _close(client, cluster)
