@@ -20,14 +20,16 @@ import numpy as np
 import xarray as xr
 
 ROOT = Path(__file__).resolve().parents[2]
-MAP = ["map", str(ROOT / "examples" / "jeffcott.toml"), "--omega-ex", "1000:1600:24", "--eps", "0.2:0.8:3",
+GRID = (60, 5)  # the map's Ω_ex × ε points: several seconds of work, so that every kill lands inside a run
+MAP = ["map", str(ROOT / "examples" / "jeffcott.toml"), "--omega-ex", f"1000:1600:{GRID[0]}",
+       "--eps", f"0.2:0.8:{GRID[1]}",
        "--workers", "1", "--no-progress", "--json"]
 SIGNALS = (signal.SIGKILL, signal.SIGTERM, signal.SIGINT)
 
 
 def _state(path: Path):
     if not path.exists():
-        return np.zeros((24, 3), bool), np.full((24, 3), np.nan)
+        return np.zeros(GRID, bool), np.full(GRID, np.nan)
     with xr.open_dataset(path, engine="netcdf4") as data:
         return data["done"].values.astype(bool), data["computed_at"].values.copy()
 
@@ -41,9 +43,10 @@ def _quiet_stop(code: int, stdout: str, stderr: str, signum: int, path: Path, do
     for a signal that came as the finished run was exiting, its status 0 and summary, the map complete."""
     lines = [line for line in stderr.splitlines() if line.strip() and not line.startswith(NOTES)]
     if code == 0:
-        return not lines and done == 24 * 3 and json.loads(stdout)["points"] == done
+        return not lines and done == GRID[0] * GRID[1] and json.loads(stdout)["points"] == done
     word = "interrupted" if signum == signal.SIGINT else "terminated"
-    kept = f"antiresonance: {word}; {done} of {24 * 3} points kept in {path}, rerun the same command to resume"
+    total = GRID[0] * GRID[1]
+    kept = f"antiresonance: {word}; {done} of {total} points kept in {path}, rerun the same command to resume"
     return code == 130 and len(lines) == 1 and lines[0] in (kept, f"antiresonance: {word}")  # bare: before the map
 
 
@@ -109,7 +112,7 @@ def test_kill_at_random_moments_and_resume(tmp_path):
     from antiresonance.io.model_file import load_model
 
     spec = load_model(ROOT / "examples" / "jeffcott.toml")
-    omega_ex, eps = np.linspace(1000, 1600, 24), np.linspace(0.2, 0.8, 3)
+    omega_ex, eps = np.linspace(1000, 1600, GRID[0]), np.linspace(0.2, 0.8, GRID[1])
     system = spec.model.system()
     from antiresonance.analysis.modes import critical_speeds
 

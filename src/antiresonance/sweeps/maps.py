@@ -102,7 +102,7 @@ def _gather(client, tasks, store: SweepStore, progress, held: Held) -> int:
 
     total = store.done.size
     futures = {client.submit(function, *arguments, pure=False): index for index, function, arguments in tasks}
-    pending = as_completed(futures, with_results=True)
+    pending = as_completed(futures, loop=client.loop, with_results=True)  # the client is not the default one
     computed = 0
     try:
         while not pending.is_empty() and not held.received:
