@@ -154,8 +154,12 @@ def run(out_dir: Path, progress) -> dict:
         rows.append(comparison_row(f"1st critical mid-span |y| peak, ε = {eps}", paper, value, "µm"))
         paper_reduction = {0.4: (1 - 390 / 440) * 100, 0.8: PAPER["reduction_eps0.8_percent"]}.get(eps, "—")
         rows.append(comparison_row(f"reduction of that peak, ε = {eps}", paper_reduction, (1 - value / reference) * 100, "%"))
+        second_peak = near_second(eps)
+        stopped = "" if np.isfinite(second_peak) else (
+            f"; the run stopped at {runs[eps].speeds[-1] / OMEGA0:.3f} Ω0, before it: {runs[eps].message}")
         rows.append(comparison_row(f"mid-span |z| peak within ±5% of the 2nd horizontal critical, ε = {eps}", "increased",
-                         near_second(eps), "µm", f"ε = 0: {near_second(0.0):.3g} µm"))
+                         second_peak if np.isfinite(second_peak) else "—", "µm",
+                         f"ε = 0: {near_second(0.0):.3g} µm{stopped}"))
     rows.append(comparison_row("stable up to 5 Ω0 (no eigenvalue with Re λ ≥ 0 at 9 speeds; ε = 0 run-up)",
                      "yes (instability only above 5 Ω0)", "yes" if response.stable and runs[0.0].stable else "no",
                      "", runs[0.0].message))
