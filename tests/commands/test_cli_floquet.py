@@ -73,6 +73,20 @@ def test_design_stability_map(capsys, tmp_path):
     assert "--stability-map-grid" in capsys.readouterr().err
 
 
+def test_design_harmonic_balance_resolves_the_critical(capsys):
+    """The paper's full Jeffcott run-up (0 → 2400 rad/s at 5 rad/s²): the harmonic balance of the design checks
+    samples the critical's window finely, so the modulated run-up confirms its critical peak to 1 % (measured
+    0.2 %; a 6 rad/s grid alone missed 14 % of that ζ = 0.011 peak); the unmodulated run-up is lower by its
+    transient attenuation (measured 5.7 %, 0.2 % at 1 rad/s²)."""
+    code = main(["design", "examples/jeffcott.toml", "--speed", "critical1", "--omega-ex-range", "960:1920",
+                 "--eps-max", "0.8", "--grid", "13x2", "--json", "--no-progress", "--operating-max", "720"])
+    data = json.loads(capsys.readouterr().out)
+    agreement = data["runup_confirms_harmonic_balance"]
+    assert code == 0 and data["constraints_met"]
+    assert abs(agreement["critical_peak_relative_difference"]) < 0.01
+    assert -0.08 < agreement["critical_peak_unmodulated_relative_difference"] < 0
+
+
 def test_design_bad_constraints(capsys):
     assert main(["design", "examples/jeffcott.toml", "--speed", "critical1", "--omega-ex-range", "900",
                  "--eps-max", "0.8"]) == 2

@@ -72,7 +72,7 @@ def run(args) -> int:
     import numpy as np
 
     from ..analysis.design import Constraints, WholeRange, anti_resonance, recommend
-    from ..analysis.design_constraints import flat_objective, runup_agreement, target_mode
+    from ..analysis.design_constraints import CRITICAL_WINDOW, flat_objective, runup_agreement, target_mode
     from ..analysis.floquet_hill import choose_basis_size
     from ..analysis.maps import at_depth
     from ..analysis.rules import rule_frequencies
@@ -137,7 +137,13 @@ def run(args) -> int:
             f"{row['modes']}: {row['decay_rate_per_s']:.4g} 1/s" for row in basis["history"]) + ")")
     n_modes, mode = problem.n_modes, problem.mode
     output = args.output or f"{system.stations[0].name}_r"
-    whole_range = WholeRange(np.linspace(spec.runup.speed_start, spec.runup.speed_end, 401), output,
+    # 401 speeds over the run-up and 201 across the critical's window: a lightly damped critical is a few
+    # rad/s wide, narrower than the coarse grid's step (on the Jeffcott rotor 6 rad/s missed 14 % of its peak)
+    low_window, high_window = omega * (1 - CRITICAL_WINDOW), omega * (1 + CRITICAL_WINDOW)
+    balance_speeds = np.union1d(np.linspace(spec.runup.speed_start, spec.runup.speed_end, 401),
+                                np.linspace(max(low_window, spec.runup.speed_start),
+                                            min(high_window, spec.runup.speed_end), 201))
+    whole_range = WholeRange(balance_speeds, output,
                              args.stability_speeds, args.allow_operating_increase, args.objective, args.candidates,
                              {"kind": args.basis if n_modes is not None else "full", "modes": n_modes,
                               "converged": basis["converged"] if basis else n_modes is None}, args.basis)
