@@ -317,8 +317,11 @@ def _verdict(stepper, excitation, runup, recorder, steps, steady, times, envelop
     limit = float(recorder.limits[stopper]) if stopper >= 0 else math.inf
     if status != STATUS_NOT_FINITE and stopper >= 0 and limit == stepper.clearances[stopper]:
         growth["station"] = stepper.station_names[stopper]
+        motion = words.split("; ", 1)[1] if "; " in words else ""  # a forced resonance need not be growing
+        what = motion.replace("the growing motion", "the motion") if rate is not None and rate <= 0 else words
         return "amplitude limit", (f"bearing clearance: the orbit at {stepper.station_names[stopper]} passed its "
-                                   f"radial clearance {limit * 1e6:.4g} µm at Ω = {running:.1f} rad/s; {words}"), growth
+                                   f"radial clearance {limit * 1e6:.4g} µm at Ω = {running:.1f} rad/s"
+                                   + (f"; {what}" if what else "")), growth
     if status != STATUS_NOT_FINITE and runup.amplitude_limit is not None and limit == runup.amplitude_limit:
         return "amplitude limit", (f"amplitude limit: an orbit radius passed amplitude_limit = {limit:.3g} m at"
                                    f" Ω = {running:.1f} rad/s; {words}"), growth
