@@ -121,13 +121,10 @@ def run(out_dir: Path, line, spec, criticals, idealised: dict, omega0: float, pr
         for name, (result, inside) in curves.items():
             amplitude_vs_speed(result.speeds[inside], {name: result.curves()["midspan_y"][inside]}, ax=axes[n, 0],
                                omega0=omega0, title=f"ε_yy = {target}: mid-span |y| at the 1st critical")
-            amplitude_vs_speed(result.speeds, {name: result.curves()["midspan_r"]}, ax=axes[n, 1], omega0=omega0,
-                               title=f"ε_yy = {target}: mid-span orbit radius, whole run-up")
-        axes[n, 1].set_yscale("log")  # a run that goes unstable would flatten every other curve
-        stopped = [name for name, result in entries if not result.stable]
-        if stopped:
-            axes[n, 1].set_title(f"ε_yy = {target}: mid-span orbit radius (log); unstable, stopped: "
-                                 + ", ".join(stopped), fontsize=9)
+            label = name if result.stable else f"{name}: stopped at {result.speeds[-1] / omega0:.2f} Ω0"
+            amplitude_vs_speed(result.speeds, {label: result.curves()["midspan_r"]}, ax=axes[n, 1], omega0=omega0,
+                               title=f"ε_yy = {target}: mid-span orbit radius (log), whole run-up")
+        axes[n, 1].set_yscale("log")  # a run that stops on a clearance or a limit would flatten the others
     figure.tight_layout()
     write_figure(figure, out_dir / "fig_pad_motion.png")
     plt.close(figure)
