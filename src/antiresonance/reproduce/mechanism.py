@@ -12,7 +12,8 @@ and C alike, at the study's Ω_ex), the decay rate σ = −Re ρ of the target m
    Ω_ex = (ω_j ∓ ω_t)/n of the paper (section 3) marked: a gain that is flat in Ω_ex is not a resonance of
    the rule.
 4. **Against ζ1.**  The bearings' damping scaled by 0.25 … 1.5: the target mode's own decay σ0 = ζ1|λ1| and
-   the modulated σ; the peak reduction ≈ 1 − σ0/σ (the peak of a slowly passed resonance scales as 1/σ),
+   the modulated σ (a scale at which the mode of that number is another one, its shape's MAC with the nominal
+   one ≤ 0.8, is left out); the peak reduction ≈ 1 − σ0/σ (the peak of a slowly passed resonance scales as 1/σ),
    beside the curve with the added damping Δσ held at its nominal value (fixed coupling).
 
 For the Jeffcott rotor and both turbine variants (``reproduce/turbine_variants.py``).  Writes
@@ -34,6 +35,7 @@ from ..io.results import write_figure, write_json, write_text
 
 EPS = 0.8
 DAMPING_SCALES = (0.25, 0.5, 0.75, 1.0, 1.25, 1.5)
+MAC_SAME = 0.8  # shape correlation above which a damping-scaled mode is the nominal target mode
 
 
 def target_mode(system, near: float) -> int:
@@ -46,9 +48,16 @@ def target_mode(system, near: float) -> int:
     return int(labels[pick])
 
 
-def _eigenvalue(system, mode: int) -> complex:
-    lam = np.linalg.eigvals(system.state_matrix())
-    return complex(lam[(mode_labels(lam) == mode) & (lam.imag > 0)][0])
+def _mode(system, mode: int) -> tuple[complex, np.ndarray]:
+    """(eigenvalue, displacement part of the eigenvector) of the oscillatory mode numbered ``mode``."""
+    lam, vectors = np.linalg.eig(system.state_matrix())
+    k = int(np.flatnonzero((mode_labels(lam) == mode) & (lam.imag > 0))[0])
+    return complex(lam[k]), vectors[: system.n_dof, k]
+
+
+def _mac(a: np.ndarray, b: np.ndarray) -> float:
+    """Modal assurance criterion |aᴴb|² / (|a|²|b|²) of two complex shapes."""
+    return float(abs(np.vdot(a, b)) ** 2 / (np.vdot(a, a).real * np.vdot(b, b).real))
 
 
 def _reduced_rate(system, excitation, mode: int, size: int | None, kind: str = "ritz") -> float:
@@ -61,7 +70,7 @@ def study(name: str, system, omega_ex: float, omega0: float, sizes: tuple, sweep
     """The four views of the module docstring for ``system`` at Ω_ex = ``omega_ex`` (rad/s); ``sweep`` in
     units of Ω0 (``omega0``); ``sweep_size`` the Ritz basis of the sweeps (None: full state)."""
     mode = target_mode(system, omega0)
-    lam = _eigenvalue(system, mode)
+    lam, shape = _mode(system, mode)
     both = Excitation(eps=EPS, omega_ex=omega_ex)
     full = hill_exponent(system, both, mode)
     parts = {"K and C": full.decay_rate,
@@ -78,10 +87,12 @@ def study(name: str, system, omega_ex: float, omega0: float, sizes: tuple, sweep
     scan = []
     for factor in DAMPING_SCALES:
         scaled = replace(system, bearing_damping=factor * system.bearing_damping)
-        own = _eigenvalue(scaled, mode)
+        own, own_shape = _mode(scaled, mode)
         modulated = _reduced_rate(scaled, both, mode, sweep_size)
         scan.append({"damping_scale": factor, "zeta1": float(-own.real / abs(own)), "sigma0_per_s": float(-own.real),
-                     "sigma_per_s": modulated, "reduction": float(1 + own.real / modulated)})
+                     "sigma_per_s": modulated, "reduction": float(1 + own.real / modulated),
+                     # numbered by frequency, the mode of that number can be another one: its shape tells
+                     "same_mode": _mac(shape, own_shape) > MAC_SAME})
     return {"name": name, "mode": mode, "eigenvalue": [lam.real, lam.imag], "zeta1": float(-lam.real / abs(lam)),
             "omega_ex_rad_s": omega_ex, "omega0_rad_s": omega0, "sigma0_per_s": float(-lam.real),
             "full_state": full.to_dict(), "parts": parts, "bases": bases,
@@ -130,7 +141,7 @@ def figure(result: dict):
     ax.legend(fontsize=7)
     ax.grid(True, lw=0.3)
     ax = axes[1, 1]
-    scan = result["damping_scan"]
+    scan = sorted((r for r in result["damping_scan"] if r["same_mode"]), key=lambda r: r["zeta1"])
     zeta = np.array([r["zeta1"] for r in scan])
     ax.plot(zeta, [100 * r["reduction"] for r in scan], "o-", label="Floquet: 1 − σ0/σ")
     fine = np.linspace(zeta.min(), zeta.max(), 50)
@@ -170,8 +181,8 @@ def _markdown(results: list[dict]) -> str:
         f"{min(r['sweep']['decay_rate_per_s']):.1f} … {max(r['sweep']['decay_rate_per_s']):.1f} (at "
         f"{r['sweep']['omega_ex_over_omega0'][int(np.argmax(r['sweep']['decay_rate_per_s']))]:.2f})" for r in results])
     row("reduction 1 − σ0/σ at ζ1 scaled ×0.25 / ×1 / ×1.5", [
-        " / ".join(f"{100 * s['reduction']:.0f}% (ζ1 {s['zeta1']:.3f})" for s in r["damping_scan"]
-                   if s["damping_scale"] in (0.25, 1.0, 1.5)) for r in results])
+        " / ".join(f"{100 * s['reduction']:.0f}% (ζ1 {s['zeta1']:.3f})" if s["same_mode"] else "(another mode)"
+                   for s in r["damping_scan"] if s["damping_scale"] in (0.25, 1.0, 1.5)) for r in results])
     return "\n".join(lines) + "\n"
 
 
