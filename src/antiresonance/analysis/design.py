@@ -146,6 +146,16 @@ class WholeRange:
         require(isinstance(self.candidates, int) and self.candidates >= 1, "candidates", self.candidates,
                 "must be an integer ≥ 1")
 
+    def unmodulated(self, problem: DesignProblem):
+        """The harmonic balance at ε = 0 on :attr:`speeds`: the same for every point checked."""
+        return harmonic_balance(problem.model, at_depth(problem.excitation, 0.0), self.speeds)
+
+    def check(self, problem: DesignProblem, point, omega_ex_range, unmodulated) -> dict:
+        """:func:`~antiresonance.analysis.design_constraints.verify_design` of ``point`` (an excitation law)."""
+        return verify_design(problem.model, point, problem.speed, self.speeds, self.output, problem.operating_max,
+                             omega_ex_range, self.basis, problem.n_modes, self.kind, self.stability_grid,
+                             problem.floquet_control, unmodulated)
+
     def reasons(self, checks: dict) -> list[str]:
         """Why a point fails the checks (empty: it passes)."""
         out = []
@@ -158,17 +168,14 @@ class WholeRange:
         return out
 
 
-def _whole_range_choice(problem: DesignProblem, design_map, ranked, whole_range: WholeRange, omega_ex_range):
+def _whole_range_choice(problem: DesignProblem, design_map, ranked, whole_range: WholeRange, omega_ex_range,
+                        plain):
     """(index into ``ranked`` of the chosen point, its checks, the candidates tried) by the rule of
-    :class:`WholeRange`; the best-ranked point when none passes."""
-    require(problem.speed is not None, "speed", problem.speed, "the whole-range checks need the design speed")
-    plain = harmonic_balance(problem.model, at_depth(problem.excitation, 0.0), whole_range.speeds)
+    :class:`WholeRange`; the best-ranked point when none passes.  ``plain``: :meth:`WholeRange.unmodulated`."""
     tried, checks = [], []
-    for k, (i, j) in enumerate(ranked[:whole_range.candidates]):
+    for i, j in ranked[:whole_range.candidates]:
         point = at_depth(problem.excitation, float(design_map.eps[j]), float(design_map.omega_ex[i]))
-        result = verify_design(problem.model, point, problem.speed, whole_range.speeds, whole_range.output,
-                               problem.operating_max, omega_ex_range, whole_range.basis, problem.n_modes,
-                               whole_range.kind, whole_range.stability_grid, problem.floquet_control, plain)
+        result = whole_range.check(problem, point, omega_ex_range, plain)
         reasons = whole_range.reasons(result)
         checks.append(result)
         tried.append({"omega_ex_rad_s": result["omega_ex_rad_s"], "eps": result["eps"],
@@ -214,7 +221,9 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
     whole = {}
     pick = 0
     if whole_range is not None:
-        pick, checks, tried = _whole_range_choice(problem, design_map, ranked, whole_range, omega_ex_range)
+        require(speed is not None, "speed", speed, "the whole-range checks need the design speed")
+        plain = whole_range.unmodulated(problem)
+        pick, checks, tried = _whole_range_choice(problem, design_map, ranked, whole_range, omega_ex_range, plain)
         whole = {**checks, "constraints_met": any(row["accepted"] for row in tried), "candidates": tried,
                  "objective": whole_range.objective}
     i, j = ranked[pick]
@@ -225,9 +234,7 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
     refined = anti_resonance(replace(problem, excitation=chosen), local) if local.size == 3 else None
     omega_ex = refined["omega_ex_rad_s"] if refined and refined["stable"] else float(omega_grid[i])
     if whole_range is not None and omega_ex != float(omega_grid[i]) and whole["constraints_met"]:
-        again = verify_design(problem.model, chosen.at_frequency(omega_ex), speed, whole_range.speeds,
-                              whole_range.output, problem.operating_max, omega_ex_range, whole_range.basis, n_modes,
-                              whole_range.kind, whole_range.stability_grid, control)
+        again = whole_range.check(problem, chosen.at_frequency(omega_ex), omega_ex_range, plain)
         if whole_range.reasons(again):
             omega_ex = float(omega_grid[i])  # the refinement left the checked region: keep the grid point
         else:

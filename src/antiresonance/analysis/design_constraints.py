@@ -22,13 +22,13 @@ r"""Checks of an anti-resonance design point over the whole operating range (iss
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from .floquet import FloquetControl, floquet, mode_labels, reduced_basis
 from .harmonic_balance import harmonic_balance
+from .peaks import peak_in
 
 CRITICAL_WINDOW = 0.2  # the critical peak is the largest value within ±20 % of the design speed
 MERGE = 0.005  # resonance speeds within 0.5 % of the range of a checked speed are not checked again
@@ -143,11 +143,6 @@ def sideband_flags(balance, model, output: str, speed_max: float, scale: float) 
     return sorted(rows, key=lambda r: -r["amplitude_m"])
 
 
-def _window_max(curve: np.ndarray, speeds: np.ndarray, low: float, high: float) -> float:
-    inside = (speeds >= low) & (speeds <= high)
-    return float(np.max(curve[inside])) if inside.any() else math.nan
-
-
 def verify_design(model, excitation, design_speed: float, speeds: np.ndarray, output: str,
                   operating_max: float | None = None, omega_ex_range: tuple | None = None,
                   basis: dict | None = None, n_modes=None, kind: str = "ritz", stability_grid: int = 8,
@@ -165,7 +160,7 @@ def verify_design(model, excitation, design_speed: float, speeds: np.ndarray, ou
     window = (design_speed * (1 - CRITICAL_WINDOW), design_speed * (1 + CRITICAL_WINDOW))
     checks = stability_speeds(model, excitation, float(speeds[0]), float(top), stability_grid, n_modes, kind,
                               control)
-    unmodulated_max = _window_max(reference, speeds, 0.0, top)
+    unmodulated_max = peak_in(speeds, reference, 0.0, top)[1]
     edge = None
     if omega_ex_range is not None:
         low, high, step = omega_ex_range
@@ -173,10 +168,10 @@ def verify_design(model, excitation, design_speed: float, speeds: np.ndarray, ou
     return {"omega_ex_rad_s": float(excitation.omega_ex), "eps": float(excitation.eps),
             "stable_all_speeds": all(row["stable"] for row in checks),
             "unstable_speeds_rad_s": [row["speed_rad_s"] for row in checks if not row["stable"]],
-            "operating_max_m": _window_max(curve, speeds, 0.0, top),
+            "operating_max_m": peak_in(speeds, curve, 0.0, top)[1],
             "operating_max_unmodulated_m": unmodulated_max,
-            "critical_peak_m": _window_max(curve, speeds, *window),
-            "critical_peak_unmodulated_m": _window_max(reference, speeds, *window),
+            "critical_peak_m": peak_in(speeds, curve, *window)[1],
+            "critical_peak_unmodulated_m": peak_in(speeds, reference, *window)[1],
             "sidebands": [{k: row[k] for k in ("speed_rad_s", "mode", "amplitude_m")}
                           for row in sideband_flags(balance, model, output, top, unmodulated_max)],
             "on_range_edge": edge,

@@ -164,7 +164,8 @@ class MapKind:
 
     def best(self, design_map: "DesignMap") -> tuple[int, int] | None:
         """Grid indices (Ω_ex, ε) of the map's best point, or None if no point qualifies."""
-        return _argmax(self.score(design_map))
+        ranked = self.ranked(design_map)
+        return ranked[0] if ranked else None
 
     def ranked(self, design_map: "DesignMap") -> list[tuple[int, int]]:
         """Grid indices of every qualifying point, best first."""
@@ -236,14 +237,6 @@ class RunUpMapKind(MapKind):
     def score(self, design_map):
         """Minus the peak near the watched critical speed, among bounded run-ups (the smallest peak is best)."""
         return np.where(design_map.values["stable"] == 1, -design_map.values["peak_first_critical"], -np.inf)
-
-
-def _argmax(score: np.ndarray) -> tuple[int, int] | None:
-    score = np.where(np.isnan(score), -np.inf, score)
-    if not np.isfinite(score).any():
-        return None
-    i, j = np.unravel_index(int(np.argmax(score)), score.shape)
-    return int(i), int(j)
 
 
 FLOQUET_MAP = FloquetMapKind("floquet", {

@@ -12,6 +12,17 @@ from __future__ import annotations
 import numpy as np
 
 
+def peak_in(speeds: np.ndarray, values: np.ndarray, low: float, high: float) -> tuple[float, float]:
+    """(speed, value) of the largest value with low ≤ speed ≤ high; (NaN, NaN) when no speed is inside (e.g. a
+    run-up that stopped before ``low``)."""
+    speeds = np.asarray(speeds)
+    inside = np.flatnonzero((speeds >= low) & (speeds <= high))
+    if inside.size == 0:
+        return float("nan"), float("nan")
+    k = inside[np.argmax(np.asarray(values)[inside])]
+    return float(speeds[k]), float(values[k])
+
+
 def peaks_near(speeds: np.ndarray, amplitudes: dict[str, np.ndarray], criticals, window: float = 0.2,
                refine: bool = False) -> list[dict]:
     """Peaks per dof near each critical speed.

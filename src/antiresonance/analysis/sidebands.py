@@ -19,6 +19,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .peaks import peak_in
+
 WINDOW = 0.03  # relative half-width of the speed window searched around each combination speed
 
 
@@ -41,23 +43,14 @@ def sideband_crossings(campbell, omega_ex: float, speed_low: float, speed_high: 
     return sorted(rows, key=lambda row: row["speed_rad_s"])
 
 
-def _window_peak(result, dof: str, speed: float) -> tuple[float, float]:
-    """(speed, amplitude m) of the largest ``dof`` envelope value within ±WINDOW of ``speed`` (NaN if none)."""
-    inside = np.flatnonzero(np.abs(result.speeds - speed) <= WINDOW * speed)
-    if inside.size == 0:
-        return float("nan"), float("nan")
-    values = result.curves()[dof][inside]
-    k = int(np.argmax(values))
-    return float(result.speeds[inside[k]]), float(values[k])
-
-
 def sideband_peaks(crossings: list[dict], modulated, unmodulated, dof: str) -> list[dict]:
     """Each crossing with the modulated run-up's largest ``dof`` amplitude near it ("amplitude_m", at
     "peak_speed_rad_s") and the unmodulated run-up's in the same window ("unmodulated_m", "ratio")."""
     rows = []
     for row in crossings:
-        at, amplitude = _window_peak(modulated, dof, row["speed_rad_s"])
-        _, reference = _window_peak(unmodulated, dof, row["speed_rad_s"])
+        window = (row["speed_rad_s"] * (1 - WINDOW), row["speed_rad_s"] * (1 + WINDOW))
+        at, amplitude = peak_in(modulated.speeds, modulated.curves()[dof], *window)
+        reference = peak_in(unmodulated.speeds, unmodulated.curves()[dof], *window)[1]
         ratio = amplitude / reference if reference > 0 else float("nan")
         rows.append({**row, "dof": dof, "peak_speed_rad_s": at, "amplitude_m": amplitude, "unmodulated_m": reference,
                      "ratio": ratio})

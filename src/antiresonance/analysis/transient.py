@@ -297,28 +297,37 @@ def _verdict(stepper, excitation, runup, recorder, steps, steady, times, envelop
     growth = {"speed_begin_rad_s": float(speed[0]), "speed_end_rad_s": running, "factor": _finite(factor),
               "growth_rate_per_s": _finite(rate), "frequency_rad_s": _finite(frequency),
               "station": stepper.station_names[station] if stepper.station_names else ""}
-    words = (f"amplitude grew ×{factor:.3g} between Ω = {speed[0]:.1f} and {speed[1]:.1f} rad/s"
-             f" (growth rate {rate:.3g} 1/s)")
+    grew = (f"amplitude grew ×{factor:.3g} between Ω = {speed[0]:.1f} and {speed[1]:.1f} rad/s"
+            f" (growth rate {rate:.3g} 1/s)")
     stable_step = stepper.stable_step(excitation)
     if h > stable_step * (1 + 1e-9):
         return "numerical", (
             f"numerical instability of the integrator ({stepper.name}), not of the system: the step {h:.3e} s"
             f" is above its stable step {stable_step:.3e} s (the largest h with every h·λ inside its stability"
-            f" region); {words}; lower solver.step or leave it to the step rule"), growth
-    if math.isfinite(frequency) and running > 0:
-        kind = "forward" if frequency >= 0 else "backward"
-        words += (f"; the growing motion at {growth['station']} is a {kind} whirl at {abs(frequency):.1f} rad/s"
-                  f" ({abs(frequency) / running:.2f} × running speed)")
-    if not excitation.active:
-        words += f"; largest eigenvalue real part {stepper.growth_rate(running):.3g} 1/s at Ω = {running:.1f} rad/s"
+            f" region); {grew}; lower solver.step or leave it to the step rule"), growth
+
+    measured_at = growth["station"]  # where the whirl was measured
+
+    def described(adjective):
+        """The motion's whirl and, unmodulated, the largest eigenvalue real part, as clauses."""
+        parts = []
+        if math.isfinite(frequency) and running > 0:
+            kind = "forward" if frequency >= 0 else "backward"
+            parts.append(f"the {adjective}motion at {measured_at} is a {kind} whirl at {abs(frequency):.1f}"
+                         f" rad/s ({abs(frequency) / running:.2f} × running speed)")
+        if not excitation.active:
+            parts.append(f"largest eigenvalue real part {stepper.growth_rate(running):.3g} 1/s at Ω = {running:.1f}"
+                         " rad/s")
+        return parts
+
+    words = "; ".join([grew, *described("growing ")])
     if whirl is not None:
         return "unstable", (f"unstable: {words}, {whirl['ratio']:.3g}× the steady response"), growth
     stopper = int(recorder.counters[STOP_STATION])
     limit = float(recorder.limits[stopper]) if stopper >= 0 else math.inf
     if status != STATUS_NOT_FINITE and stopper >= 0 and limit == stepper.clearances[stopper]:
         growth["station"] = stepper.station_names[stopper]
-        motion = words.split("; ", 1)[1] if "; " in words else ""  # a forced resonance need not be growing
-        what = motion.replace("the growing motion", "the motion") if rate is not None and rate <= 0 else words
+        what = words if rate > 0 else "; ".join(described(""))  # a forced resonance need not be growing
         return "amplitude limit", (f"bearing clearance: the orbit at {stepper.station_names[stopper]} passed its "
                                    f"radial clearance {limit * 1e6:.4g} µm at Ω = {running:.1f} rad/s"
                                    + (f"; {what}" if what else "")), growth

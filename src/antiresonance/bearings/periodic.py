@@ -155,18 +155,19 @@ class PeriodicCoefficients:
         active = 1.0 if self.omega_ex > 0 else 0.0
         waves, row = [], np.empty((n_bearings, 8), dtype=np.int64)
         force = -np.ones((n_bearings, 2), dtype=np.int64)
+        parts = ((0, self.stiffness_cos, self.stiffness_sin, self.mean_stiffness, "mean_stiffness"),
+                 (4, self.damping_cos, self.damping_sin, self.mean_damping, "mean_damping"))
         for b in range(n_bearings):
-            for c in range(8):
-                i, j = divmod(c % 4, 2)
-                cos, sin, mean, key = ((self.stiffness_cos, self.stiffness_sin, self.mean_stiffness, "mean_stiffness")
-                                       if c < 4 else
-                                       (self.damping_cos, self.damping_sin, self.mean_damping, "mean_damping"))
+            for first, cos, sin, mean, key in parts:
                 diagonal = np.diag(mean[b])
                 require(bool(np.all(diagonal > 0)), key, diagonal.tolist(),
                         f"slot {b}'s mean diagonal coefficients must be > 0 (they scale the variation)")
-                reference = np.sqrt(diagonal[i] * diagonal[j])
-                row[b, c] = len(waves)
-                waves.append(pack_term("fourier", active, 0.0, cos[b, :, i, j] / reference, sin[b, :, i, j] / reference))
+                for c in range(4):  # yy, yz, zy, zz
+                    i, j = divmod(c, 2)
+                    reference = np.sqrt(diagonal[i] * diagonal[j])
+                    row[b, first + c] = len(waves)
+                    waves.append(pack_term("fourier", active, 0.0, cos[b, :, i, j] / reference,
+                                           sin[b, :, i, j] / reference))
             if self.force_cos is not None:
                 for d in range(2):
                     force[b, d] = len(waves)

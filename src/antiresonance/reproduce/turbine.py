@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.peaks import peak_of
+from ..analysis.peaks import peak_in, peak_of
 from ..analysis.runup import peak_changes
 from ..analysis.transfer_matrix import campbell, unbalance_response
 from ..analysis.ttmm import ttmm_run_up
@@ -37,16 +37,6 @@ PAPER = {"omega0_rad_s": OMEGA0, "second_horizontal_over_omega0": 3.95, "peak_ep
 
 def model_path() -> Path:
     return Path(str(resources.files("antiresonance.data") / "turbine.toml"))
-
-
-def _peak_in(speeds, values, low, high):
-    """(speed, value) of the largest value with low ≤ speed ≤ high; NaN, NaN when no speed is inside (a run-up
-    that stopped before ``low``)."""
-    inside = np.flatnonzero((speeds >= low) & (speeds <= high))
-    if inside.size == 0:
-        return float("nan"), float("nan")
-    k = inside[np.argmax(values[inside])]
-    return float(speeds[k]), float(values[k])
 
 
 def run(out_dir: Path, progress) -> dict:
@@ -77,9 +67,9 @@ def run(out_dir: Path, progress) -> dict:
     response = unbalance_response(line, speeds)
     write_netcdf(with_provenance(response.to_xarray(), params, spec.source), out_dir / "response.nc")
     curves = response.curves()
-    first = _peak_in(speeds, curves["midspan_y"], 0.8 * OMEGA0, 1.2 * OMEGA0)
-    second = _peak_in(speeds, curves["midspan_z"], 2.5 * OMEGA0, 5.0 * OMEGA0)
-    second_b1 = _peak_in(speeds, curves["bearing1_z"], 2.5 * OMEGA0, 5.0 * OMEGA0)
+    first = peak_in(speeds, curves["midspan_y"], 0.8 * OMEGA0, 1.2 * OMEGA0)
+    second = peak_in(speeds, curves["midspan_z"], 2.5 * OMEGA0, 5.0 * OMEGA0)
+    second_b1 = peak_in(speeds, curves["bearing1_z"], 2.5 * OMEGA0, 5.0 * OMEGA0)
     figure, axes = plt.subplots(1, 2, figsize=(11, 4))
     for ax, station in zip(axes, ("midspan", "bearing1")):
         amplitude_vs_speed(speeds, {f"{station} |{c}|": curves[f"{station}_{c}"] for c in "yz"}, ax=ax,
@@ -132,11 +122,11 @@ def run(out_dir: Path, progress) -> dict:
 
     def near_second(eps):
         result = runs[eps]
-        return _peak_in(result.speeds, result.curves()["midspan_z"], 0.95 * second[0], 1.05 * second[0])[1] * 1e6
+        return peak_in(result.speeds, result.curves()["midspan_z"], 0.95 * second[0], 1.05 * second[0])[1] * 1e6
 
     def highest_above(eps, low=2.0 * OMEGA0):
         result = runs[eps]
-        return _peak_in(result.speeds, result.curves()["midspan_r"], low, spec.runup.speed_end)
+        return peak_in(result.speeds, result.curves()["midspan_r"], low, spec.runup.speed_end)
 
     reference = peak(0.0, "midspan_y")
     rows = [

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from ..analysis.modes import modes
-from ..analysis.peaks import peak_of
+from ..analysis.peaks import peak_in, peak_of
 from ..analysis.stability import stability_threshold
 from ..analysis.transfer_matrix import unbalance_response
 from ..analysis.ttmm import ttmm_run_up
@@ -41,12 +41,6 @@ def model_path(variant: str) -> Path:
     return Path(str(resources.files("antiresonance.data") / FILES[variant]))
 
 
-def _peak(speeds, values, low, high) -> tuple[float, float]:
-    inside = np.flatnonzero((speeds >= low) & (speeds <= high))
-    k = inside[np.argmax(values[inside])]
-    return float(speeds[k]), float(values[k])
-
-
 def oscillatory_modes(line, speed: float) -> list[dict]:
     """Forward-and-backward oscillatory modes of ``line`` at ``speed``: frequency (rad/s), ζ, and whether the
     mode moves mostly vertically (y) or horizontally (z), ascending in frequency."""
@@ -63,10 +57,10 @@ def oscillatory_modes(line, speed: float) -> list[dict]:
 def characterise(line) -> dict:
     """Ω0, the 2nd horizontal critical, ζ1, the modes below Ω0 and the stability threshold of ``line``."""
     speeds = np.arange(0.9 * OMEGA0, 1.1 * OMEGA0, 0.5)
-    omega0, peak = _peak(speeds, unbalance_response(line, speeds, criticals=[]).curves()["midspan_y"], 0, np.inf)
+    omega0, peak = peak_in(speeds, unbalance_response(line, speeds, criticals=[]).curves()["midspan_y"], 0, np.inf)
     high = np.arange(2.5 * OMEGA0, 5.0 * OMEGA0, 4.0)
     curves = unbalance_response(line, high, criticals=[]).curves()
-    second = _peak(high, curves["midspan_z"], 0, np.inf)[0]
+    second = peak_in(high, curves["midspan_z"], 0, np.inf)[0]
     rows = oscillatory_modes(line, omega0)
     vertical = [r for r in rows if r["direction"] == "vertical" and abs(r["frequency_rad_s"] / omega0 - 1) < 0.15]
     first = min(vertical, key=lambda r: abs(r["frequency_rad_s"] - omega0))
