@@ -161,6 +161,7 @@ JEFFCOTT_BAD = {
     "solver.stability_factor": ["nan", "inf", "0.0", "3.0"],
     "solver.step": ["nan", "inf", "0.0", "-1e-3"],
     "response.points": ["nan", "2", "10000000", "-1", "1e3"],
+    "bearing.clearance": ["nan", "inf", "0.0", "-4e-6", '"tight"'],
 }
 for key, values in JEFFCOTT_BAD.items():
     for value in values:
@@ -303,6 +304,8 @@ for argv, key in ((["--omega-ex", "0:10:5", "--eps", "0.1:0.5:3"], "--omega-ex")
                   (["--omega-ex", "1000:1400:3", "--eps", "0.1:0.5:3", "--scheduler", "tcp://127.0.0.1:9"],
                    "--scheduler"),
                   (["--omega-ex", "1000:1400:3", "--eps", "0.1:0.5:3", "--scheduler", "nonsense://x"], "--scheduler"),
+                  *((["--omega-ex", "1000:1400:3", "--eps", "0.1:0.5:3", "--scheduler", address], "--scheduler")
+                    for address in ("", "x", "tcp://host", "tcp://:", "tcp://h:0")),
                   (["--omega-ex", "1000:1400:100000", "--eps", "0.1:0.5:10000"], "--allow-large"),
                   (["--omega-ex", "1000:1400:3", "--eps", "0.1:0.5:3", "--modes", "0"], "--modes"),
                   (["--omega-ex", "1000:1400:3", "--eps", "0.1:0.5:3", "--mode", "9"], "--mode"),

@@ -41,3 +41,23 @@ def test_amplitude_limit_exits_1_and_bad_limit_exits_2():
     bad = runup("runup.amplitude_limit=-1.0")
     assert bad.returncode == 2 and "Traceback" not in bad.stderr
     assert len(bad.stderr.strip().splitlines()) == 1 and "amplitude_limit = -1.0" in bad.stderr
+
+
+def test_modulated_runs_agree_with_the_floquet_check():
+    # Ω_ex = 460 rad/s, ε = 0.8: the paper rotor's principal parametric resonance (unstable at every speed,
+    # tests/analysis/test_parametric_verdicts.py).  A run long enough for the motion to grow stops on it ...
+    grows = runup("excitation.eps=0.8", "excitation.omega_ex=460")
+    assert grows.returncode == 1, grows.stderr
+    data = json.loads(grows.stdout)
+    assert data["verdict"] == "unstable" and "parametric instability" in data["message"]
+    # ... and one too short for it to grow (0.2 s) is not called stable either: the Floquet check over its range
+    short = runup("excitation.eps=0.8", "excitation.omega_ex=460", "runup.speed_end=1.0")
+    assert short.returncode == 1, short.stderr
+    data = json.loads(short.stdout)
+    assert data["verdict"] == "unstable" and data["parametric"]["stable"] is False
+    assert data["message"].startswith("unstable: the orbit stayed within its limits over the run, but")
+    # the paper's Ω_ex: stable, and the check says so
+    fine = runup("excitation.eps=0.8")
+    assert fine.returncode == 0, fine.stderr
+    data = json.loads(fine.stdout)
+    assert data["verdict"] == "stable" and data["parametric"]["stable"] is True

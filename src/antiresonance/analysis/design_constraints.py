@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .floquet import FloquetControl, floquet, mode_labels, reduced_basis
+from .floquet import FloquetControl, floquet_growth, mode_labels, reduced_basis
 from .harmonic_balance import harmonic_balance
 from .peaks import peak_in
 
@@ -106,11 +106,8 @@ def stability_speeds(model, excitation, speed_min: float, speed_max: float, grid
                 points.append(row)
     rows = []
     for point in sorted(points, key=lambda p: p["speed_rad_s"]):
-        system = model.system(point["speed_rad_s"]) if speed_dependent(model) else (
-            model.system() if hasattr(model, "system") else model)
-        result = floquet(system, excitation, control, n_modes, speed=point["speed_rad_s"], check_truncation=False)
-        top = float(np.max(result.exponents.real[result.resolved]))
-        rows.append({**point, "max_real_per_s": top, "stable": bool(top < 0)})
+        top, frequency = floquet_growth(model, excitation, point["speed_rad_s"], n_modes, control)
+        rows.append({**point, "max_real_per_s": top, "frequency_rad_s": frequency, "stable": bool(top < 0)})
     return rows
 
 
@@ -234,12 +231,8 @@ def stability_map(model, excitation, omega_ex_values, speeds, n_modes=None, kind
     columns = speeds if speed_dependent(model) else speeds[:1]
     values = np.empty((len(omega_ex_values), columns.size))
     for j, speed in enumerate(columns):
-        system = model.system(float(speed)) if speed_dependent(model) else (
-            model.system() if hasattr(model, "system") else model)
         for i, omega_ex in enumerate(omega_ex_values):
-            result = floquet(system, excitation.at_frequency(omega_ex), control, n_modes,
-                             check_truncation=False)
-            values[i, j] = float(np.max(result.exponents.real[result.resolved]))
+            values[i, j] = floquet_growth(model, excitation.at_frequency(omega_ex), float(speed), n_modes, control)[0]
     if columns.size < speeds.size:
         values = np.repeat(values, speeds.size, axis=1)
     return StabilityMap(np.asarray(omega_ex_values, float), speeds, values, float(excitation.eps))

@@ -469,3 +469,45 @@ def floquet_convergence(system: RotorSystem, excitation: Excitation, control: Fl
             "max_relative_change": float(np.max(change, initial=0.0)),
             "max_real_part_change_per_s": float(np.max(real_change, initial=0.0)),
             "decay_rate_change_per_s": abs(coarse.decay_rate - fine.decay_rate)}
+
+
+def floquet_growth(model, excitation: Excitation, speed: float, n_modes: int | None = None,
+                   control: FloquetControl = FloquetControl()) -> tuple[float, float]:
+    r"""(largest real part of the Floquet exponents, 1/s, > 0: unstable; the frequency of that exponent, rad/s)
+    of ``model`` at ``speed`` (rad/s) under ``excitation``: the frozen-speed stability verdict of the
+    time-periodic system, shared by the stability analysis, the design checks and the run-up's verdict.
+    ``n_modes`` and ``control.basis``: the reduced basis (None: the full state).
+
+    One monodromy matrix at the full depth, no continuation in ε: the real part is
+    :math:`\ln|\mu_{max}|/T`, the same as :func:`floquet`'s, and the frequency :math:`|\arg\mu_{max}|/T` is
+    known modulo Ω_ex only (in [0, Ω_ex/2]: the motion's frequency is it or Ω_ex minus it; Ω_ex/2 at a principal
+    parametric resonance)."""
+    system = model.system(speed) if model.speed_dependent else model.system()
+    if control.basis == "ritz" and n_modes is not None and n_modes < system.n_dof:  # no full eigen-solve needed
+        basis = Basis(*_ritz_columns(system, n_modes), n_modes, n_modes)
+    else:
+        basis = reduced_basis(system, n_modes, control.basis)
+    if not excitation.omega_ex > 0:
+        values = np.linalg.eigvals(basis.project(system.state_matrix()))
+        k = int(np.argmax(values.real))
+        return float(values[k].real), float(abs(values[k].imag))
+    period = 2 * math.pi / excitation.omega_ex
+    multipliers = np.linalg.eigvals(monodromy(system, excitation, steps_per_period(system, excitation, control, basis),
+                                              basis))
+    top = multipliers[int(np.argmax(np.abs(multipliers)))]
+    return math.log(max(abs(top), 1e-300)) / period, abs(float(np.angle(top))) / period
+
+
+def floquet_basis(model, n_modes: int) -> int | None:
+    """The reduced basis of the Floquet check: ``n_modes`` Ritz modes, or the full state (None) when the model
+    has no more than ``n_modes`` degrees of freedom."""
+    return None if model.n_dof <= n_modes else n_modes
+
+
+def growth_rate(model, excitation, speed: float, n_modes: int = 8) -> float:
+    """Largest real part (1/s, > 0: unstable) at ``speed`` of the eigenvalues of ``model``, or, with the bearings
+    modulated by ``excitation``, of its Floquet exponents (on :func:`floquet_basis`)."""
+    if not excitation.active:
+        system = model.system(speed) if model.speed_dependent else model.system()
+        return float(np.max(np.linalg.eigvals(system.state_matrix()).real))
+    return floquet_growth(model, excitation, speed, floquet_basis(model, n_modes), FloquetControl(basis="ritz"))[0]

@@ -31,6 +31,7 @@ from ..solvers.rk4 import AssembledOperands, runup_chunk
 from ..solvers.sparse import sparse_rows
 from .modes import critical_speeds, modes
 from .response import unbalance_response
+from .floquet import growth_rate
 from .stepper import RunUp, StepControl, Steady, forcing_frequencies, step_rule
 
 
@@ -97,8 +98,8 @@ class AssembledRK4:
 
     @property
     def clearances(self) -> np.ndarray:
-        """No clearance is known to an assembled system: inf at every station."""
-        return np.full(len(self.system.stations), np.inf)
+        """The radial clearance at each station (m; inf where none is known)."""
+        return np.array([s.clearance for s in self.system.stations], dtype=float)
 
     @property
     def parameters(self) -> dict:
@@ -127,8 +128,10 @@ class AssembledRK4:
             return np.inf
         return float(np.min(rk4_stability_radius(np.angle(lam)) / np.abs(lam)))
 
-    def growth_rate(self, speed: float) -> float:
-        return float(np.max(modes(self.system).eigenvalues.real))
+    speed_dependent = False  # the system is assembled at one speed
+
+    def growth_rate(self, speed: float, excitation) -> float:
+        return growth_rate(self.system, excitation, speed)
 
     def start(self, excitation, runup: RunUp, h: float, initial_state=None) -> tuple[AssembledState, float]:
         n = self.system.n_dof

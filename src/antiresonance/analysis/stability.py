@@ -14,6 +14,15 @@ Acceptance, API 684 Level I style (API Standard 684, 2nd ed., 2005, the stabilit
 code has no aerodynamic cross-coupling estimate (the Q_A of Level I) — the verdict is for the rotor-bearing
 system as modelled: ``pass`` (δ_min ≥ 0.1), ``marginal`` (0 ≤ δ_min < 0.1: a Level II analysis is needed),
 ``unstable`` (δ_min < 0).
+
+With the bearings modulated (an active excitation) the frozen eigenvalues are no verdict: the system is
+time-periodic.  :func:`stability_threshold` then also checks the largest real part of its Floquet exponents
+(:func:`~antiresonance.analysis.floquet.floquet_growth`) at the speeds the design checks use
+(:func:`~antiresonance.analysis.design_constraints.stability_speeds`: a uniform grid of
+:data:`PARAMETRIC_GRID` speeds and every combination-resonance speed :math:`n\Omega_{ex} = \omega_j \pm
+\omega_k`), locates the first unstable one by bisection between it and the stable check below it to
+:data:`PARAMETRIC_TOLERANCE`, and the verdict is ``unstable`` when any checked speed in the assessed range is
+(:class:`ParametricStability`).  The run-up's verdict calls the same function, so the two agree.
 """
 
 from __future__ import annotations
@@ -24,10 +33,79 @@ from dataclasses import dataclass
 import numpy as np
 
 from .eigen import damped_modes
+from .floquet import FloquetControl, floquet_basis, floquet_growth
 
 REQUIRED_LOG_DEC = 0.1
 DELTA_FLOOR = 2.0 * math.pi * 1e-9
 ONSET_TOLERANCE = 5e-4
+PARAMETRIC_GRID = 8  # uniform speeds of the Floquet check of a modulated system (plus its resonance speeds)
+PARAMETRIC_TOLERANCE = 5e-3  # relative width to which a parametric onset is bisected
+
+
+@dataclass(frozen=True, eq=False)
+class ParametricStability:
+    """The Floquet verdict of the modulated system (module docstring): ``checks``, the rows
+    ``{"speed_rad_s", "reason", "max_real_per_s", "frequency_rad_s", "stable"}`` ascending in speed, and the
+    ``onset_speed`` (rad/s) of the first unstable band, None when every check is stable."""
+
+    checks: tuple
+    excitation: object
+    basis: str
+    onset_speed: float | None
+
+    def unstable_in(self, low: float, high: float) -> list[dict]:
+        return [row for row in self.checks if not row["stable"] and low <= row["speed_rad_s"] <= high]
+
+    @property
+    def stable(self) -> bool:
+        return all(row["stable"] for row in self.checks)
+
+    @property
+    def speed_independent(self) -> bool:
+        """One check for every speed: the model's matrices do not depend on speed."""
+        return len(self.checks) == 1 and self.checks[0]["reason"] != "grid"
+
+    def message(self) -> str:
+        top = max(self.checks, key=lambda row: row["max_real_per_s"])
+        count = ("one check, the matrices do not depend on speed" if self.speed_independent else
+                 f"{len(self.checks)} checked speeds")
+        where = f"ε = {self.excitation.eps:g}, Ω_ex = {self.excitation.omega_ex:.4g} rad/s, {count}, {self.basis}"
+        at = "" if self.speed_independent else f" at {top['speed_rad_s']:.1f} rad/s"
+        largest = (f"largest exponent real part {top['max_real_per_s']:.3g} 1/s{at}, frequency "
+                   f"{abs(top['frequency_rad_s']):.1f} rad/s")
+        if self.stable:
+            return f"parametric (Floquet, {where}): stable, {largest}"
+        bad = [row["speed_rad_s"] for row in self.checks if not row["stable"]]
+        band = ("at every speed" if self.speed_independent else
+                f"from {self.onset_speed:.1f} rad/s (unstable at {len(bad)} of the checked speeds, "
+                f"{min(bad):.1f}–{max(bad):.1f} rad/s)")
+        return f"parametric (Floquet, {where}): UNSTABLE {band}; {largest}"
+
+    def to_dict(self) -> dict:
+        return {"stable": self.stable, "onset_speed_rad_s": self.onset_speed, "basis": self.basis,
+                "checks": list(self.checks), "message": self.message()}
+
+
+def parametric_stability(model, excitation, low: float, high: float, n_modes: int = 8) -> ParametricStability:
+    """:class:`ParametricStability` of ``model`` under ``excitation`` over ``low``–``high`` rad/s."""
+    from .design_constraints import stability_speeds
+
+    basis, control = floquet_basis(model, n_modes), FloquetControl(basis="ritz")
+    checks = stability_speeds(model, excitation, low, high, PARAMETRIC_GRID, basis, "ritz", control)
+    onset = None
+    first = next((k for k, row in enumerate(checks) if not row["stable"]), None)
+    if first is not None:
+        onset = checks[first]["speed_rad_s"]
+        if first > 0 and model.speed_dependent:
+            below = checks[first - 1]["speed_rad_s"]
+            while onset - below > PARAMETRIC_TOLERANCE * onset:
+                middle = 0.5 * (below + onset)
+                if floquet_growth(model, excitation, middle, basis, control)[0] >= 0:
+                    onset = middle
+                else:
+                    below = middle
+    words = "full state" if basis is None else f"{basis} Ritz modes"
+    return ParametricStability(tuple(checks), excitation, words, onset)
 
 
 @dataclass(frozen=True, eq=False)
@@ -41,6 +119,7 @@ class StabilityResult:
     onset_frequency: float | None
     operating: tuple[float, float] | None
     parameters: dict
+    parametric: ParametricStability | None = None
 
     @property
     def whirl_frequency_ratio(self) -> float | None:
@@ -48,7 +127,8 @@ class StabilityResult:
 
     @property
     def stable(self) -> bool:
-        return bool(self.onset_speed is None and np.all(self.min_log_dec >= -DELTA_FLOOR))
+        return bool(self.onset_speed is None and np.all(self.min_log_dec >= -DELTA_FLOOR)
+                    and (self.parametric is None or self.parametric.stable))
 
     def assessed(self) -> tuple[float, float, float]:
         """(least log dec, at speed, speed range low/high) over the operating range (or the whole grid)."""
@@ -64,8 +144,10 @@ class StabilityResult:
 
     @property
     def verdict(self) -> str:
-        least = self.assessed()[0]
+        least, _, low, high = self.assessed()
         if least < -DELTA_FLOOR or (self.onset_speed is not None and self.operating is None):
+            return "unstable"
+        if self.parametric is not None and self.parametric.unstable_in(low, high):
             return "unstable"
         return "pass" if least >= REQUIRED_LOG_DEC else "marginal"
 
@@ -74,8 +156,12 @@ class StabilityResult:
         onset = ("no onset of instability in the range" if self.onset_speed is None else
                  f"onset of instability at {self.onset_speed:.2f} rad/s (whirl frequency ratio "
                  f"{self.whirl_frequency_ratio:.3f})")
-        return (f"API 684 Level I style: least log dec {least:.4f} at {at:.1f} rad/s over {low:.1f}–{high:.1f} "
-                f"rad/s (required ≥ {REQUIRED_LOG_DEC}): {self.verdict}; {onset}")
+        frozen = (f"least log dec {least:.4f} at {at:.1f} rad/s over {low:.1f}–{high:.1f} rad/s (required ≥ "
+                  f"{REQUIRED_LOG_DEC})")
+        if self.parametric is None:
+            return f"API 684 Level I style: {frozen}: {self.verdict}; {onset}"
+        return (f"API 684 Level I style: {self.verdict}; the frozen (unmodulated) eigenvalues: {frozen}, {onset}; "
+                f"{self.parametric.message()}")
 
     def to_dict(self) -> dict:
         least, at, low, high = self.assessed()
@@ -85,7 +171,8 @@ class StabilityResult:
                 "stable": self.stable,
                 "level1": {"least_log_dec": least, "at_speed_rad_s": at, "range_rad_s": [low, high],
                            "required_log_dec": REQUIRED_LOG_DEC, "verdict": self.verdict},
-                "message": self.message()}
+                "message": self.message(),
+                "parametric": None if self.parametric is None else self.parametric.to_dict()}
 
     def to_xarray(self):
         import xarray as xr
@@ -106,9 +193,10 @@ def least_damped(model, speed: float, n_modes: int) -> tuple[float, float]:
     return float(modes.log_decs[k]), float(modes.frequencies[k])
 
 
-def stability_threshold(model, speeds, n_modes: int = 8, operating: tuple[float, float] | None = None
-                        ) -> StabilityResult:
-    """Least log dec over ``speeds`` (rad/s, ascending) and the onset of instability (module docstring)."""
+def stability_threshold(model, speeds, n_modes: int = 8, operating: tuple[float, float] | None = None,
+                        excitation=None) -> StabilityResult:
+    """Least log dec over ``speeds`` (rad/s, ascending) and the onset of instability; with an active
+    ``excitation`` also the Floquet verdict over the same range (module docstring)."""
     speeds = np.asarray(speeds, dtype=float)
     values = np.array([least_damped(model, float(s), n_modes) for s in speeds])
     delta, frequency = values[:, 0], values[:, 1]
@@ -129,4 +217,7 @@ def stability_threshold(model, speeds, n_modes: int = 8, operating: tuple[float,
         onset_frequency = least_damped(model, high, n_modes)[1]
     parameters = {key: value for key, value in model.system(float(speeds[0])).parameters.items()
                   if key != "speed_rad_s"}
-    return StabilityResult(speeds, delta, frequency, onset, onset_frequency, operating, parameters)
+    parametric = None
+    if excitation is not None and excitation.active:
+        parametric = parametric_stability(model, excitation, float(speeds[0]), float(speeds[-1]), n_modes)
+    return StabilityResult(speeds, delta, frequency, onset, onset_frequency, operating, parameters, parametric)

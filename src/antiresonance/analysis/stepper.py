@@ -167,7 +167,9 @@ class Stepper(Protocol):
     known: the run stops when an orbit passes it); ``parameters`` of the model; its step (:meth:`step`, the
     step rule applied to it, with a description); the steady response (:meth:`steady`); the largest step at
     which it is stable (:meth:`stable_step`, inf if unconditionally stable); the largest real part of the
-    system's eigenvalues at a speed (:meth:`growth_rate`, the frozen-coefficient verdict); and its ``name``.
+    system at a speed (:meth:`growth_rate`: of its eigenvalues, or of its Floquet exponents when the bearings
+    are modulated, :func:`antiresonance.analysis.floquet.growth_rate`); whether its matrices depend on
+    speed (``speed_dependent``); and its ``name``.
     """
 
     name: str
@@ -175,6 +177,7 @@ class Stepper(Protocol):
     stations: np.ndarray
     clearances: np.ndarray
     parameters: dict
+    speed_dependent: bool
 
     def step(self, excitation, runup: RunUp, control: StepControl) -> tuple[float, dict]: ...
 
@@ -182,7 +185,7 @@ class Stepper(Protocol):
 
     def stable_step(self, excitation) -> float: ...
 
-    def growth_rate(self, speed: float) -> float: ...
+    def growth_rate(self, speed: float, excitation) -> float: ...
 
     def start(self, excitation, runup: RunUp, h: float, initial_state=None) -> tuple[object, float]:
         """(state, amplitude of the initial state in m) at t = 0."""

@@ -15,9 +15,13 @@ The verdict.  A run stops and is reported as not stable
   over ``WHIRL_BLOCKS`` (6) blocks in a row and ends above ``WHIRL_RATIO`` (10) times the steady (unmodulated)
   response at that speed, floored at 5% of its largest (checked
   between chunks of at most ``CHECK_REVOLUTIONS`` revolutions), e.g. an oil whip growing at a subsynchronous
-  frequency long before it reaches the 1000× guard.  Only without modulation: with modulated bearings the
-  unmodulated steady response is no reference (a run-up through the combination resonances Ω ± Ω_ex = ω_k
-  grows well above it and is stable); there the Floquet analysis gives the verdict.
+  frequency long before it reaches the 1000× guard.  With modulated bearings the unmodulated steady response
+  is no reference (a run-up through the combination resonances Ω ± Ω_ex = ω_k grows well above it and is
+  stable), so such a growth is only a suspicion: the largest Floquet exponent at that speed
+  (:func:`~antiresonance.analysis.floquet.growth_rate`, the stability analysis's own check) decides.  A
+  positive one stops the run as a parametric instability; a negative one lets it go on, and the next
+  suspicion within ``CONFIRM_SPACING`` (2 %) of a speed found stable is not checked again (on a model whose
+  matrices do not depend on speed, one check holds for the whole run).
 
 Its words give the speeds over which the amplitude grew, and the growth rate, frequency and direction of the
 growing motion measured from the motion itself (:func:`measured_whirl`: the spectral peak of :math:`w = y + iz`
@@ -47,6 +51,7 @@ WHIRL_BLOCKS = 6  # blocks of uninterrupted growth that make a growing motion
 STEADY_FLOOR = 0.05  # fraction of a station's largest steady amplitude below which its steady response is floored
 CHECK_REVOLUTIONS = 200  # at most this many revolutions between two checks for a growing motion
 RING_SAMPLES_PER_PERIOD = 8  # samples of the ring per period of the fastest forcing
+CONFIRM_SPACING = 0.02  # a suspicion within this fraction of a speed the Floquet check found stable is not rechecked
 VERDICTS = ("stable", "unstable", "amplitude limit", "numerical")
 
 
@@ -65,7 +70,8 @@ class RunUpResult:
     """Envelope of a run-up: ``envelope`` (revolution, station, component y|z|r), m, at ``speeds`` (rad/s).
 
     ``verdict`` is one of ``VERDICTS``; ``growth`` describes the growing motion of a run that was stopped
-    (speeds, growth rate, frequency, station), else None."""
+    (speeds, growth rate, frequency, station), else None; ``floquet_checks`` the Floquet checks of the growing
+    motions of a modulated run ``{"speed_rad_s", "max_real_per_s"}`` (module docstring)."""
 
     speeds: np.ndarray
     times: np.ndarray
@@ -85,6 +91,7 @@ class RunUpResult:
     step_rule: dict = field(default_factory=dict)
     verdict: str = "stable"
     growth: dict | None = None
+    floquet_checks: tuple = ()
 
     def curves(self) -> dict[str, np.ndarray]:
         """dof name (``disc_y`` …) → envelope vs speed, m."""
@@ -101,6 +108,8 @@ class RunUpResult:
         }
         if self.growth is not None:
             out["growth"] = self.growth
+        if self.floquet_checks:
+            out["floquet_checks"] = list(self.floquet_checks)
         return out
 
     def to_xarray(self):
@@ -159,14 +168,16 @@ def integrate(stepper: Stepper, excitation, runup: RunUp, control: StepControl =
                             n_steps // hist_every if hist_every else 0, hist_every, ring_every, limit)
     n_chunks = min(n_steps, max(chunks, math.ceil(runup.revolutions / CHECK_REVOLUTIONS)))
     bounds = np.linspace(0, n_steps, n_chunks + 1).astype(np.int64)
-    step, whirl = 0, None
+    step, whirl, checks = 0, None, []
     for end in bounds[1:]:
         step = stepper.advance(state, step, int(end), recorder)
         if progress is not None:
             progress(step / n_steps)
         if recorder.counters[STATUS] != STATUS_OK:
             break
-        whirl = None if excitation.active else growing_motion(recorder, runup, steady)
+        whirl = growing_motion(recorder, runup, steady)
+        if whirl is not None and excitation.active:
+            whirl = _parametric(stepper, excitation, runup, recorder, whirl, checks)
         if whirl is not None:
             break
     flush(recorder, step * h)
@@ -186,7 +197,7 @@ def integrate(stepper: Stepper, excitation, runup: RunUp, control: StepControl =
     return RunUpResult(speeds, times, envelope, stepper.station_names, peaks, verdict == "stable", message, h,
                        step, runup, excitation, stepper.parameters, history_time, history,
                        tuple(f"{name}_{c}" for name in stepper.station_names for c in "yz") if hist_every else (),
-                       rule, verdict, growth)
+                       rule, verdict, growth, tuple(checks))
 
 
 def _steady_at(steady: Steady, speeds: np.ndarray) -> np.ndarray:
@@ -227,6 +238,19 @@ def growing_motion(recorder, runup: RunUp, steady: Steady) -> dict | None:
     if blocks - 1 - first < WHIRL_BLOCKS:
         return None
     return {"first": begin + first * BLOCK, "station": station, "ratio": float(ratio[-1, station])}
+
+
+def _parametric(stepper, excitation, runup: RunUp, recorder, whirl: dict, checks: list) -> dict | None:
+    """A growing motion of a modulated run (module docstring) confirmed by the Floquet exponents at the current
+    speed: ``whirl`` with its ``max_real_per_s`` when the largest is ≥ 0, else None.  Each check joins
+    ``checks`` as ``{"speed_rad_s", "max_real_per_s"}``."""
+    speed = runup.speed_start + runup.acceleration * recorder.times[int(recorder.counters[REVOLUTIONS]) - 1]
+    if any(not stepper.speed_dependent or abs(speed - done["speed_rad_s"]) <= CONFIRM_SPACING * speed
+           for done in checks):
+        return None
+    rate = stepper.growth_rate(speed, excitation)
+    checks.append({"speed_rad_s": float(speed), "max_real_per_s": rate})
+    return None if rate < 0 else {**whirl, "max_real_per_s": rate, "speed_rad_s": speed}
 
 
 def measured_whirl(recorder, steps: int, station: int, t_begin: float) -> tuple[float, float]:
@@ -307,22 +331,31 @@ def _verdict(stepper, excitation, runup, recorder, steps, steady, times, envelop
             f" region); {grew}; lower solver.step or leave it to the step rule"), growth
 
     measured_at = growth["station"]  # where the whirl was measured
+    confirmed = whirl is not None and "max_real_per_s" in whirl  # a modulated growth checked by Floquet
+    at = whirl["speed_rad_s"] if confirmed else running
+    largest = whirl["max_real_per_s"] if confirmed else stepper.growth_rate(running, excitation)
+    growth["max_real_per_s"] = _finite(largest)
+    growth["max_real_of"] = "floquet exponents" if excitation.active else "eigenvalues"
 
     def described(adjective):
-        """The motion's whirl and, unmodulated, the largest eigenvalue real part, as clauses."""
+        """The motion's whirl and the largest eigenvalue (unmodulated) or Floquet exponent (modulated) real
+        part, as clauses."""
         parts = []
         if math.isfinite(frequency) and running > 0:
             kind = "forward" if frequency >= 0 else "backward"
             parts.append(f"the {adjective}motion at {measured_at} is a {kind} whirl at {abs(frequency):.1f}"
                          f" rad/s ({abs(frequency) / running:.2f} × running speed)")
-        if not excitation.active:
-            parts.append(f"largest eigenvalue real part {stepper.growth_rate(running):.3g} 1/s at Ω = {running:.1f}"
-                         " rad/s")
+        if excitation.active:
+            parts.append(f"largest Floquet exponent real part {largest:.3g} 1/s at Ω = {at:.1f} rad/s (ε = "
+                         f"{excitation.eps:g}, Ω_ex = {excitation.omega_ex:.4g} rad/s)")
+        else:
+            parts.append(f"largest eigenvalue real part {largest:.3g} 1/s at Ω = {at:.1f} rad/s")
         return parts
 
     words = "; ".join([grew, *described("growing ")])
+    kind = "parametric instability: " if excitation.active and largest >= 0 else ""
     if whirl is not None:
-        return "unstable", (f"unstable: {words}, {whirl['ratio']:.3g}× the steady response"), growth
+        return "unstable", (f"unstable: {kind}{words}, {whirl['ratio']:.3g}× the steady response"), growth
     stopper = int(recorder.counters[STOP_STATION])
     limit = float(recorder.limits[stopper]) if stopper >= 0 else math.inf
     if status != STATUS_NOT_FINITE and stopper >= 0 and limit == stepper.clearances[stopper]:
@@ -334,4 +367,4 @@ def _verdict(stepper, excitation, runup, recorder, steps, steady, times, envelop
     if status != STATUS_NOT_FINITE and runup.amplitude_limit is not None and limit == runup.amplitude_limit:
         return "amplitude limit", (f"amplitude limit: an orbit radius passed amplitude_limit = {limit:.3g} m at"
                                    f" Ω = {running:.1f} rad/s; {words}"), growth
-    return "unstable", f"unstable: {words}", growth
+    return "unstable", f"unstable: {kind}{words}", growth

@@ -29,7 +29,7 @@ from ..errors import require
 from ..models.shaft_line import ShaftLine
 from ..solvers.ttmm import TransferOperands, ttmm_chunk
 from ..solvers.waveform import waveform_values
-from .modes import modes
+from .floquet import growth_rate
 from .stepper import RunUp, StepControl, Steady, forcing_frequencies, step_rule
 from .transfer_matrix import Chain, steady_amplitudes, steady_criticals
 from .transient import RunUpResult, integrate
@@ -109,7 +109,7 @@ class TransferNewmark:
 
     @property
     def clearances(self) -> np.ndarray:
-        return self.line.output_clearances()
+        return np.array([s.clearance for s in self.line.outputs()], dtype=float)
 
     @property
     def parameters(self) -> dict:
@@ -132,8 +132,12 @@ class TransferNewmark:
     def stable_step(self, excitation) -> float:
         return math.inf  # average-acceleration Newmark is unconditionally stable
 
-    def growth_rate(self, speed: float) -> float:
-        return float(np.max(modes(self.line.system(speed)).eigenvalues.real))
+    @property
+    def speed_dependent(self) -> bool:
+        return self.line.speed_dependent
+
+    def growth_rate(self, speed: float, excitation) -> float:
+        return growth_rate(self.line, excitation, speed)
 
     def start(self, excitation, runup: RunUp, h: float, initial_state_=None) -> tuple[TransferState, float]:
         require(initial_state_ is None, "initial_state", "given", "the TTMM run-up starts at rest")

@@ -104,9 +104,12 @@ def peak_table(peaks: list[dict]) -> str:
     """Plain-text table of peaks (µm, rad/s, rpm)."""
     from ..units import to_rpm
 
-    lines = [f"{'dof':<12}{'near':<12}{'speed rad/s':>12}{'speed rpm':>11}{'amplitude µm':>14}"]
+    dof = max([12, *(len(p["dof"]) + 2 for p in peaks)])  # columns as wide as their longest name
+    near = max([12, *(len(p["near"]) + 2 for p in peaks)])
+    lines = [f"{'dof':<{dof}}{'near':<{near}}{'speed rad/s':>12}{'speed rpm':>11}{'amplitude µm':>14}"]
     for p in peaks:
-        lines.append(f"{p['dof']:<12}{p['near']:<12}{p['speed_rad_s']:>12.1f}{to_rpm(p['speed_rad_s']):>11.0f}"
+        lines.append(f"{p['dof']:<{dof}}{p['near']:<{near}}{p['speed_rad_s']:>12.1f}"
+                     f"{to_rpm(p['speed_rad_s']):>11.0f}"
                      f"{p['amplitude_m'] * 1e6:>14.3f}" + ("" if p.get("interior", True) else "  (window edge)"))
     return "\n".join(lines)
 

@@ -70,6 +70,10 @@ def run(args) -> int:
 
     if not args.out:
         raise InputError("--out", None, "a map needs --out FILE.nc (its store, for resuming)")
+    if args.scheduler is not None:  # checked before anything runs, even when every point is already done
+        from ..sweeps.cluster import check_address
+
+        check_address(args.scheduler)
     from .common import output_dof
     from .guards import floquet_steps, runup_steps
 

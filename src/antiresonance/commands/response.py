@@ -30,7 +30,7 @@ def evaluator(spec):
 
 def assess(spec, speeds, operating):
     """The steady response over ``speeds``, the Campbell result, the API 684 rows (when an operating range is
-    known) and the stability over the range."""
+    known) and the stability over the range (with the Floquet verdict when the bearings are modulated)."""
     import numpy as np
 
     from ..analysis.api684 import assessment
@@ -42,7 +42,7 @@ def assess(spec, speeds, operating):
     diagram = campbell(spec.model, grid, 8)
     result = steady_response(spec.model, speeds)
     api = assessment(result, evaluator(spec), operating) if operating else []
-    stability = stability_threshold(spec.model, grid, 8, operating)
+    stability = stability_threshold(spec.model, grid, 8, operating, spec.excitation)
     return result, diagram, api, stability
 
 
@@ -88,6 +88,11 @@ def run(args) -> int:
         dataset = xr.merge([dataset, balance.to_xarray()], compat="override", join="exact", combine_attrs="override")
         human += (f"\n\nwith the excitation (harmonic balance, H = {balance.convergence['harmonics']}, "
                   f"{balance.status}): time-domain maximum\n" + peak_table(balance.peaks))
+        if not stability.parametric.stable:  # a steady periodic response that the growing motion never reaches
+            note = (f"the modulated system is unstable from {stability.parametric.onset_speed:.1f} rad/s (Floquet): "
+                    "there the harmonic-balance response is not the motion, which grows")
+            summary["harmonic_balance"]["note"] = note
+            human += f"\nNOTE: {note}"
     if args.figure:
         write_response_figure(result, diagram, args.figure, unit(args),
                               f"steady unbalance response: {spec.source['model'].get('name', '')} ({args.model})")

@@ -1,4 +1,10 @@
-"""``antiresonance runup MODEL``: transient run-up with time-periodic bearing coefficients."""
+"""``antiresonance runup MODEL``: transient run-up with time-periodic bearing coefficients.
+
+With the bearings modulated, a run whose orbit stayed within its limits is also checked by the stability
+analysis's Floquet check over the run's speed range (:func:`~antiresonance.analysis.stability.
+parametric_stability`, as ``stability`` and ``response`` do): a run-up can pass a narrow parametric
+instability band too fast for its orbit to grow, but a machine held at those speeds would not, so the verdict
+is then ``unstable`` (exit 1) and says so (JSON key ``parametric``)."""
 
 from __future__ import annotations
 
@@ -35,7 +41,10 @@ def run(args) -> int:
             fine = model_run_up(spec.model, spec.excitation, spec.runup, spec.control.halved(), progress=progress)
         convergence = peak_changes(result, fine)
     summary = result.to_dict()
-    lines = [peak_table(result.peaks), result.message,
+    stable, message = result.stable, result.message
+    if result.stable and spec.excitation.active:
+        stable, message = _parametric_verdict(spec, summary)
+    lines = [peak_table(result.peaks), message,
              f"step {result.step:.3e} s ({result.step_rule.get('limited_by', 'fixed')}), {result.n_steps} steps"]
     if convergence is not None:
         summary["convergence"] = convergence
@@ -43,7 +52,22 @@ def run(args) -> int:
     if args.figure:
         write_runup_figure(result, args.figure, f"run-up: {spec.source['model'].get('name', '')} ({args.model})")
     emit(args, summary, result.to_xarray(), spec, "\n".join(lines), result.parameters)
-    return 0 if result.stable else 1
+    return 0 if stable else 1
+
+
+def _parametric_verdict(spec, summary: dict) -> tuple[bool, str]:
+    """(stable, message) of a modulated run whose orbit stayed bounded, from the Floquet check over its range
+    (module docstring); ``summary`` gets the check and, when it fails, the verdict."""
+    from ..analysis.stability import parametric_stability
+
+    check = parametric_stability(spec.model, spec.excitation, spec.runup.speed_start, spec.runup.speed_end)
+    summary["parametric"] = check.to_dict()
+    if check.stable:
+        return True, f"stable; {check.message()}"
+    message = (f"unstable: the orbit stayed within its limits over the run, but the modulated system is not stable "
+               f"at every speed of it: {check.message()}")
+    summary.update({"stable": False, "verdict": "unstable", "message": message})
+    return False, message
 
 
 def write_runup_figure(result, path, caption: str) -> None:

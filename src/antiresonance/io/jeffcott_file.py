@@ -44,6 +44,8 @@ BEARING = {
     "stiffness": Key("matrix", "K of one bearing, [[yy, yz], [zy, zz]] (or stiffness_relative)", unit="N/m"),
     "stiffness_relative": Key("matrix", "K of one bearing as multiples of the shaft stiffness k"),
     "damping": Key("matrix", "C of one bearing, [[yy, yz], [zy, zz]]", unit="N*s/m", required=True),
+    "clearance": Key("number", "radial clearance: a run-up stops when the journal orbit passes it (default: none)",
+                     unit="m", plausible=(1e-6, 1e-2), bounds="> 0"),
 }
 SECTIONS = {**common.SHARED, "rotor": section("the rotor: disc, journals, shaft", ROTOR),
             "bearing": section("one bearing; two identical ones support the rotor", BEARING)}
@@ -93,5 +95,6 @@ def build_jeffcott(data: dict, base: Path) -> ModelSpec:
     k = _shaft_stiffness(rotor)
     model = under("rotor", JeffcottRotor, disc_mass=rotor["disc_mass"], journal_mass=rotor["journal_mass"],
                   shaft_stiffness=k, bearing=_bearing(values["bearing"], k),
-                  unbalance_eccentricity=rotor["unbalance_eccentricity"])
+                  unbalance_eccentricity=rotor["unbalance_eccentricity"],
+                  bearing_clearance=values["bearing"]["clearance"])
     return common.model_spec("jeffcott", model, data)

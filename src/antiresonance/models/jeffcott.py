@@ -52,6 +52,8 @@ class JeffcottRotor:
         Coefficients of *one* bearing (N/m, N·s/m).
     unbalance_eccentricity : float
         δ, disc mass-centre offset, m (the unbalance is m_d δ).
+    bearing_clearance : float, optional
+        Radial clearance of the bearings, m: a run-up stops when the journal orbit passes it.
     """
 
     disc_mass: float
@@ -59,6 +61,7 @@ class JeffcottRotor:
     shaft_stiffness: float
     bearing: LinearBearing
     unbalance_eccentricity: float = 0.0
+    bearing_clearance: float | None = None
 
     def __post_init__(self) -> None:
         require(math.isfinite(self.disc_mass) and self.disc_mass > 0, "disc_mass", self.disc_mass,
@@ -69,6 +72,9 @@ class JeffcottRotor:
                 self.shaft_stiffness, "must be finite and > 0 N/m")
         require(math.isfinite(self.unbalance_eccentricity) and self.unbalance_eccentricity >= 0,
                 "unbalance_eccentricity", self.unbalance_eccentricity, "must be finite and ≥ 0 m")
+        if self.bearing_clearance is not None:
+            require(math.isfinite(self.bearing_clearance) and self.bearing_clearance > 0, "bearing_clearance",
+                    self.bearing_clearance, "must be a radial clearance > 0 m")
         stiffest = max(self.shaft_stiffness, float(np.max(np.abs(self.bearing.stiffness))))
         for key in ("disc_mass", "journal_mass"):
             mass = getattr(self, key)
@@ -81,7 +87,11 @@ class JeffcottRotor:
         r"""1st natural frequency on rigid supports, :math:`\Omega_0 = \sqrt{k/m_d}` (rad/s)."""
         return math.sqrt(self.shaft_stiffness / self.disc_mass)
 
-    stations = (Station("disc", 0, 1), Station("journal", 2, 3))
+    @property
+    def stations(self) -> tuple[Station, Station]:
+        clearance = math.inf if self.bearing_clearance is None else self.bearing_clearance
+        return Station("disc", 0, 1), Station("journal", 2, 3, clearance)
+
     speed_range = (0.0, math.inf)  # linear bearings: nothing depends on speed
     speed_dependent = False
     n_dof = 4  # y, z of the disc and of the journals
@@ -106,6 +116,7 @@ class JeffcottRotor:
             "unbalance_eccentricity_m": self.unbalance_eccentricity,
             "bearing_stiffness_N_per_m": self.bearing.stiffness.ravel().tolist(),
             "bearing_damping_Ns_per_m": self.bearing.damping.ravel().tolist(),
+            **({} if self.bearing_clearance is None else {"bearing_clearance_m": self.bearing_clearance}),
         }
 
     def system(self, speed: float | None = None) -> RotorSystem:

@@ -395,18 +395,14 @@ class ShaftLine:
     def outputs(self) -> tuple[Station, ...]:
         """The output :class:`Station` s (indices into q): the ``output_names``, or every named station."""
         wanted = set(self.output_names) if self.output_names else None
-        return tuple(Station(name, DOF_PER_STATION * k, DOF_PER_STATION * k + 1)
+        known = {b.station: b.clearance for b in self.bearings if b.clearance is not None}
+        return tuple(Station(name, DOF_PER_STATION * k, DOF_PER_STATION * k + 1, known.get(name, math.inf))
                      for k, name in enumerate(self.station_names) if name and (wanted is None or name in wanted))
 
     @property
     def stations(self) -> tuple[Station, ...]:
         """The output stations (:meth:`outputs`)."""
         return self.outputs()
-
-    def output_clearances(self) -> np.ndarray:
-        """(output station,) radial clearance of the bearing at each output station, m (inf: none known)."""
-        known = {b.station: b.clearance for b in self.bearings if b.clearance is not None}
-        return np.array([known.get(s.name, math.inf) for s in self.outputs()], dtype=float)
 
     @property
     def dof_names(self) -> list[str]:

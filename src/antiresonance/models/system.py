@@ -25,11 +25,13 @@ import numpy as np
 
 @dataclass(frozen=True)
 class Station:
-    """A named point of the rotor whose y and z displacements are outputs (indices into q)."""
+    """A named point of the rotor whose y and z displacements are outputs (indices into q); ``clearance``: the
+    radial clearance of a bearing there, m (inf: none known), which a run-up's orbit must not pass."""
 
     name: str
     iy: int
     iz: int
+    clearance: float = math.inf
 
 
 def output_names(stations) -> list[str]:

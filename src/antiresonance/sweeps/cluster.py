@@ -27,7 +27,8 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
     import dask
     from distributed import Client, LocalCluster
 
-    if scheduler:
+    if scheduler is not None:
+        check_address(scheduler)
         with dask.config.set({"distributed.comm.timeouts.connect": f"{CONNECT_TIMEOUT}s"}):
             try:
                 client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT}s", set_as_default=False)
@@ -52,6 +53,26 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
             yield client
         finally:
             _close(client, cluster)
+
+
+def check_address(scheduler: str) -> None:
+    """Refuse a scheduler address that is not ``scheme://host:port`` of a Dask comm backend before a Client is
+    made of it (a Client whose construction failed still closes itself when collected, waiting 10 s and printing
+    a traceback); ``inproc://`` addresses need no port."""
+    from distributed.comm import parse_address
+    from distributed.comm.addressing import parse_host_port
+    from distributed.comm.registry import get_backend
+
+    try:
+        scheme, location = parse_address(scheduler, strict=True)
+        get_backend(scheme)
+        if scheme != "inproc":
+            host, port = parse_host_port(location)
+            if not host or not 0 < int(port) < 65536:
+                raise ValueError(f"host {host!r}, port {port}")
+    except (ValueError, TypeError) as error:
+        raise InputError("--scheduler", scheduler, f"not a scheduler address ({error}): expected "
+                                                   "tcp://host:port") from None
 
 
 def _close(client, cluster) -> None:

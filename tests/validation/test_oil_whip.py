@@ -1,0 +1,102 @@
+"""Oil whip of the ROSS tutorial rotor on plain fluid-film bearings (examples/ross_tutorial_fluid_film.toml, the
+case of issue 12): the run-up, the response and the stability analysis agree that it goes unstable.
+
+References: the eigenvalues of the same model (the frozen-coefficient verdict, independent of the run-up): the
+onset speed where the least log dec crosses 0, and the real part and frequency of the unstable mode; and the
+onset on the closed-form short (Ocvirk) bearing's coefficients instead of the Reynolds solver's.  A plain
+journal bearing's whip is a forward whirl at about half the running speed at its onset (whirl frequency ratio
+≈ 0.5, e.g. Childs, *Turbomachinery Rotordynamics*, 1993, §3.6), and the run-up must stop on it, not call it
+stable.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from antiresonance.analysis.modes import modes
+from antiresonance.analysis.stability import stability_threshold
+from antiresonance.io.model_file import load_model
+from conftest import ROOT
+
+ROTOR = ROOT / "examples" / "ross_tutorial_fluid_film.toml"
+
+
+def cli(*args):
+    return subprocess.run([sys.executable, "-m", "antiresonance.cli", *args, str(ROTOR), "--json"],
+                          capture_output=True, text=True)
+
+
+@pytest.fixture(scope="module")
+def spec():
+    return load_model(ROTOR)
+
+
+@pytest.fixture(scope="module")
+def onset(spec):
+    result = stability_threshold(spec.model, np.linspace(5.0, 400.0, 80), 8)
+    assert not result.stable and result.onset_speed is not None
+    assert 0.40 < result.whirl_frequency_ratio < 0.6
+    return result.onset_speed
+
+
+def unstable_mode(spec, speed: float) -> complex:
+    lam = modes(spec.model.system(speed)).eigenvalues
+    return lam[np.argmax(lam.real)]
+
+
+def test_the_eigenvalues_give_an_oil_whip_onset(spec, onset):
+    assert 150.0 < onset < 300.0
+    assert unstable_mode(spec, 0.98 * onset).real < 0 < unstable_mode(spec, 1.02 * onset).real
+
+
+def test_the_short_bearing_closed_form_puts_the_onset_within_3_percent(spec, onset):
+    # The same rotor on Ocvirk short-bearing coefficients (closed form, bearings/short_bearing.py; L/D = 0.5)
+    # instead of the Reynolds solution: measured 208.1 against 211.1 rad/s, whirl frequency ratio 0.534 / 0.526.
+    from dataclasses import replace
+
+    from antiresonance.bearings.geometry import JournalBearing
+    from antiresonance.bearings.short_bearing import short_bearing_table
+
+    speeds = np.linspace(5.0, 400.0, 80)
+    table = short_bearing_table(JournalBearing(0.05, 0.025, 40e-6, 0.0277), (-432.5, 0.0), speeds)
+    line = replace(spec.model, bearings=tuple(replace(b, bearing=table) for b in spec.model.bearings))
+    short = stability_threshold(line, speeds, 8)
+    assert short.onset_speed == pytest.approx(onset, rel=0.03)
+    assert 0.45 < short.whirl_frequency_ratio < 0.56
+
+
+def test_runup_past_the_onset_stops_on_the_growing_subsynchronous_whirl(spec, onset):
+    process = cli("runup", "--no-progress")
+    assert process.returncode == 1, process.stderr
+    data = json.loads(process.stdout)
+    assert data["verdict"] == "unstable" and data["stable"] is False
+    growth = data["growth"]
+    assert 0.95 * onset < growth["speed_begin_rad_s"] < growth["speed_end_rad_s"] < 400.0
+    end = unstable_mode(spec, growth["speed_end_rad_s"])
+    assert growth["frequency_rad_s"] == pytest.approx(abs(end.imag), rel=0.05)  # forward: positive
+    assert growth["frequency_rad_s"] < 0.6 * growth["speed_end_rad_s"]  # subsynchronous
+    assert 0 < growth["growth_rate_per_s"] < 1.5 * end.real
+    assert growth["max_real_per_s"] == pytest.approx(end.real, rel=1e-6) and growth["max_real_of"] == "eigenvalues"
+    assert "forward whirl" in data["message"]
+
+
+def test_response_and_stability_say_unstable_on_the_same_range(onset):
+    response = cli("response")
+    assert response.returncode == 0, response.stderr
+    data = json.loads(response.stdout)
+    assert data["stable"] is False
+    assert data["stability"]["onset_speed_rad_s"] == pytest.approx(onset, rel=0.02)
+    # the file's operating range (150-200 rad/s) lies below the onset: a marginal Level I verdict, the onset named
+    stability = cli("stability", "--speeds", "5:400:80")
+    assert stability.returncode == 0, stability.stderr
+    data = json.loads(stability.stdout)
+    assert data["onset_speed_rad_s"] == pytest.approx(onset, rel=1e-3) and data["stable"] is False
+    assert data["level1"]["verdict"] == "marginal" and "onset of instability at" in data["message"]
+    # an operating range reaching past the onset is unstable: exit 1
+    beyond = cli("stability", "--speeds", "5:400:80", "--operating-range", "150:300")
+    assert beyond.returncode == 1 and json.loads(beyond.stdout)["level1"]["verdict"] == "unstable"
