@@ -106,6 +106,23 @@ def test_periodic_coefficients_equal_to_the_sine_law_reproduce_its_runup(paper_s
     np.testing.assert_allclose(periodic.envelope, law.envelope, rtol=1e-12, atol=1e-18)
 
 
+def test_a_table_keeps_its_relative_modulation_on_a_system_at_another_speed(paper_system):
+    # A table taken where the film was half as stiff and twice as damping (its means): on the paper system
+    # each entry's variation is scaled by sqrt(d_i d_j / (d̄_i d̄_j)) of the diagonals, as the TTMM kernel does
+    # (coefficient_waves), so K's terms double and C's halve; with the system's own means nothing changes.
+    k_b = paper_system.bearing_stiffness[2:4, 2:4] / 2
+    c_b = paper_system.bearing_damping[2:4, 2:4] / 2
+    zeros = np.zeros((1, 1, 2, 2))
+    amplitude_k, amplitude_c = 0.3 * k_b[None, None], 0.2 * c_b[None, None]
+    own = PeriodicCoefficients(900.0, zeros, amplitude_k, zeros, amplitude_c, k_b[None], c_b[None])
+    other = PeriodicCoefficients(900.0, zeros, amplitude_k, zeros, amplitude_c, 0.5 * k_b[None], 2.0 * c_b[None])
+    k_own, _, c_own, _ = own.kernel_matrices(paper_system)
+    k_other, _, c_other, _ = other.kernel_matrices(paper_system)
+    np.testing.assert_array_equal(k_own[1][2:4, 2:4], 2 * amplitude_k[0, 0])  # sin term of harmonic 1, 2 journals
+    np.testing.assert_allclose(k_other[1], 2 * k_own[1], rtol=1e-15)
+    np.testing.assert_allclose(c_other[1], 0.5 * c_own[1], rtol=1e-15)
+
+
 def test_reynolds_speed_table_is_smooth_and_monotone():
     film = FilmModel(table2_bearing(), GRID)
     table = coefficient_table(film, LOAD, np.linspace(100.0, 1500.0, 8))

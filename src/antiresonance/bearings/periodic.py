@@ -177,10 +177,16 @@ class PeriodicCoefficients:
         return CoefficientWaves(np.array(waves), row, np.tile(DIAGONAL, (n_bearings, 1, 1)), force)
 
     def kernel_matrices(self, system) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-        """(K terms (2H, n, n), waveform rows, C terms, waveform rows) for the run-up kernel."""
+        r"""(K terms (2H, n, n), waveform rows, C terms, waveform rows) for the run-up kernel and the Floquet
+        analysis, each entry's variation scaled with the system's own diagonal bearing coefficients as
+        :meth:`coefficient_waves` does (:math:`\Delta K_{ij}\sqrt{K_{ii}K_{jj}/\bar K_{ii}\bar K_{jj}}`, K the
+        system's, K̄ the table's mean): the table as it is at its own speed, and the same relative modulation
+        on a system assembled at another speed."""
         slots = system.bearing_slots
         require(len(slots) == self.stiffness_cos.shape[0], "bearing_slots", len(slots),
                 f"the system has {len(slots)} bearing slots, the table {self.stiffness_cos.shape[0]}")
+        scale_k = _slot_scales(system, system.bearing_stiffness, self.mean_stiffness, "mean_stiffness")
+        scale_c = _slot_scales(system, system.bearing_damping, self.mean_damping, "mean_damping")
         h_count = self.harmonics
         waves, k_terms, c_terms = [], [], []
         for h in range(h_count):
@@ -191,8 +197,8 @@ class PeriodicCoefficients:
                 waves.append(pack_term("fourier", 1.0 if self.omega_ex > 0 else 0.0, 0.0,
                                        unit if kind == "cos" else np.zeros(h_count),
                                        unit if kind == "sin" else np.zeros(h_count)))
-                k_terms.append(system.place_bearings(k_part[:, h]))
-                c_terms.append(system.place_bearings(c_part[:, h]))
+                k_terms.append(system.place_bearings(k_part[:, h] * scale_k))
+                c_terms.append(system.place_bearings(c_part[:, h] * scale_c))
         rows = np.array(waves)
         return np.array(k_terms), rows, np.array(c_terms), rows.copy()
 
@@ -306,6 +312,22 @@ class BearingExcitations:
                 unit[s] = matrices[index] / slot.count
                 out.append(system.place_bearings(unit))
         return np.array(k_terms), wave_k, np.array(c_terms), wave_c
+
+
+def _slot_scales(system, matrix: np.ndarray, mean: np.ndarray, key: str) -> np.ndarray:
+    r"""(n_slots, 2, 2) factors :math:`\sqrt{d_i d_j/(\bar d_i \bar d_j)}`: d the diagonal of each slot's own 2×2
+    block of the system's bearing ``matrix`` (over its count), d̄ that of the table's ``mean`` (exactly 1 where
+    they are equal)."""
+    out = np.empty((len(system.bearing_slots), 2, 2))
+    for s, slot in enumerate(system.bearing_slots):
+        index = [slot.iy, slot.iz]
+        own = np.diag(matrix[np.ix_(index, index)]) / slot.count
+        reference = np.diag(mean[s])
+        require(bool(np.all(reference > 0)) and bool(np.all(own > 0)), key, reference.tolist(),
+                f"slot {s}'s mean diagonal coefficients and the system's ({own.tolist()}) must be > 0 (they scale "
+                "the variation)")
+        out[s] = np.sqrt(np.outer(own, own) / np.outer(reference, reference))
+    return out
 
 
 def _depth_factor(eps: float, template: float, what: str) -> float:
