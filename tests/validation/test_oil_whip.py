@@ -70,8 +70,8 @@ def test_the_short_bearing_closed_form_puts_the_onset_within_3_percent(spec, ons
     assert 0.45 < short.whirl_frequency_ratio < 0.56
 
 
-def test_runup_past_the_onset_stops_on_the_growing_subsynchronous_whirl(spec, onset):
-    process = cli("runup", "--no-progress")
+def test_runup_past_the_onset_stops_on_the_growing_subsynchronous_whirl(spec, onset, tmp_path):
+    process = cli("runup", "--no-progress", "--out", str(tmp_path / "whip.nc"))
     assert process.returncode == 1, process.stderr
     data = json.loads(process.stdout)
     assert data["verdict"] == "unstable" and data["stable"] is False
@@ -83,6 +83,11 @@ def test_runup_past_the_onset_stops_on_the_growing_subsynchronous_whirl(spec, on
     assert 0 < growth["growth_rate_per_s"] < 1.5 * end.real
     assert growth["max_real_per_s"] == pytest.approx(end.real, rel=1e-6) and growth["max_real_of"] == "eigenvalues"
     assert "forward whirl" in data["message"]
+    # this run stops on a revolution's end: its envelope ends with that revolution, not an empty one (a drop to 0)
+    import xarray as xr
+
+    with xr.open_dataset(tmp_path / "whip.nc") as saved:
+        assert np.all(np.diff(saved["time"].values) > 0) and np.all(saved["envelope"].values[-1, :, 2] > 0)
 
 
 def test_response_and_stability_say_unstable_on_the_same_range(onset):

@@ -180,7 +180,7 @@ def integrate(stepper: Stepper, excitation, runup: RunUp, control: StepControl =
             whirl = _parametric(stepper, excitation, runup, recorder, whirl, checks)
         if whirl is not None:
             break
-    flush(recorder, step * h)
+    partial = flush(recorder, step * h)
     used = int(recorder.counters[REVOLUTIONS])
     envelope, times = recorder.envelope[:used], recorder.times[:used]
     speeds = runup.speed_start + runup.acceleration * times
@@ -188,7 +188,7 @@ def integrate(stepper: Stepper, excitation, runup: RunUp, control: StepControl =
     verdict, message, growth = "stable", "stable", None
     if status != STATUS_OK or whirl is not None:
         verdict, message, growth = _verdict(stepper, excitation, runup, recorder, step, steady, times, envelope, h,
-                                            scale, status, whirl)
+                                            scale, status, whirl, partial)
     history = history_time = None
     if hist_every:
         rows = min(recorder.history.shape[0], step // hist_every)
@@ -295,11 +295,13 @@ def _finite(value: float) -> float | None:
     return float(value) if math.isfinite(value) else None
 
 
-def _verdict(stepper, excitation, runup, recorder, steps, steady, times, envelope, h, scale, status, whirl):
-    """(verdict, message, growth) of a run that was stopped (module docstring)."""
+def _verdict(stepper, excitation, runup, recorder, steps, steady, times, envelope, h, scale, status, whirl,
+             partial):
+    """(verdict, message, growth) of a run that was stopped (module docstring); ``partial``: the envelope ends
+    with a partial revolution."""
     radius = np.where(np.isfinite(envelope[:, :, 2]), envelope[:, :, 2], np.finfo(float).max)
-    if whirl is not None:  # stopped between chunks: the flushed last revolution is partial, leave it out
-        station, first, last = whirl["station"], whirl["first"], radius.shape[0] - 2
+    if whirl is not None:  # stopped between chunks: a flushed partial last revolution is left out
+        station, first, last = whirl["station"], whirl["first"], radius.shape[0] - (2 if partial else 1)
         series = radius[:, station]
     else:  # stopped at the step that passed the limit: the last revolution holds it
         series = radius.max(axis=1)

@@ -95,8 +95,11 @@ def _tracked(peak, previous, before, value):
 
 @njit(cache=True)
 def flush(rec, t):
-    """Write the partial last revolution (ending at time t) to the envelope."""
+    """Write the partial last revolution (ending at time t) to the envelope; none when no step was taken since
+    the last whole revolution (a run stopped on a revolution's end).  True when one was written."""
     rev = int(rec.counters[REVOLUTIONS])
+    if 0 < rev <= rec.times.shape[0] and t <= rec.times[rev - 1]:
+        return False
     for s in range(rec.track.shape[0]):
         for c in range(3):
             if rev < rec.envelope.shape[0]:
@@ -105,6 +108,7 @@ def flush(rec, t):
     if rev < rec.envelope.shape[0]:
         rec.times[rev] = t
         rec.counters[REVOLUTIONS] = rev + 1
+    return rev < rec.envelope.shape[0]
 
 
 @njit(cache=True, inline="always")
