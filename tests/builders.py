@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+from scipy.optimize import brentq
 
+from antiresonance.analysis.modes import modes
 from antiresonance.models.shaft_line import AddedMass, Segment, ShaftLine, StationBearing, Unbalance, discretise
 from antiresonance.models.system import RotorSystem, Station
 
@@ -62,3 +64,28 @@ def chain(n=12) -> RotorSystem:
     modulated[0, 0] = 2.0
     return RotorSystem(np.eye(n), stiffness, 0.002 * np.eye(n) + 0.02 * stiffness, modulated, np.zeros((n, n)),
                        np.zeros(n, complex), (Station("a", 0, 1),))
+
+
+ALPHA = 1.0e4  # cross-coupled stiffness per rad/s, N·s/m: k_yz = −k_zy = α Ω (a film's follower force)
+
+
+def whirl_line(alpha=ALPHA) -> ShaftLine:
+    """A disc at mid-span of a 2 m shaft on two bearings whose cross-coupled stiffness grows with speed
+    (k_yz = −k_zy = α Ω, direct stiffness 1e7 N/m, damping 2e4 N·s/m): stable at low speed, its forward mode
+    is driven unstable above the onset speed of :func:`onset` (no gyroscopics, so only the bearings change)."""
+    segments, names = discretise([Segment(1.0, 0.1, youngs_modulus=E, density=RHO)] * 2, ["left", "mid", "right"],
+                                 [2, 2])
+    rows = [[w, 1e7, alpha * w, -alpha * w, 1e7, 2e4, 0.0, 0.0, 2e4] for w in (0.0, 2000.0)]
+    return ShaftLine(segments, names, (AddedMass("mid", 100.0, 2.0, 1.0),),
+                     tuple(StationBearing.from_rows(s, rows) for s in ("left", "right")),
+                     (Unbalance("mid", 1e-4),), gyroscopic=False)
+
+
+def largest_real_part(line: ShaftLine, speed: float) -> complex:
+    lam = modes(line.system(speed)).eigenvalues
+    return lam[np.argmax(lam.real)]
+
+
+def onset(line: ShaftLine) -> float:
+    """The speed where the largest eigenvalue real part crosses zero (the eigenvalue verdict)."""
+    return brentq(lambda w: largest_real_part(line, w).real, 1.0, 2000.0, xtol=1e-6)

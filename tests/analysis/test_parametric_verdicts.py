@@ -9,8 +9,10 @@ The paper's Jeffcott rotor (examples/jeffcott.toml) with K and C modulated at ε
   the pump frequency: Nayfeh & Mook, *Nonlinear Oscillations*, 1979, §5.2), while ``stability`` and
   ``response`` say unstable too;
 * at Ω_ex = 600 rad/s the run-up through the combination resonances grows well above the unmodulated steady
-  response, the growth is checked by Floquet (stable) and the run goes on to the end, called stable, as the
-  stability analysis says.
+  response; the Floquet check (stable) says that growth is forced, and the run goes on to the end, called
+  stable, as the stability analysis says.  (On this speed-independent model the check is made once, before the
+  run; on a shaft line it is made at the speed of each suspected growth:
+  the last test.)
 
 The RK4 stepper knows a Jeffcott bearing's clearance (``[bearing] clearance``).
 """
@@ -20,12 +22,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from antiresonance.analysis.floquet import floquet_growth
+from antiresonance.analysis.floquet import FloquetControl, floquet_growth
 from antiresonance.analysis.methods import model_run_up
 from antiresonance.analysis.runup import RunUp
 from antiresonance.analysis.stability import parametric_stability, stability_threshold
+from antiresonance.analysis.ttmm import ttmm_run_up
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.io.model_file import load_model
+from builders import largest_real_part, onset, whirl_line
 from conftest import EXAMPLE
 
 
@@ -57,7 +61,7 @@ def test_combination_resonance_growth_is_checked_by_floquet_and_the_run_goes_on(
     excitation = at(paper_spec, 600.0)
     result = model_run_up(paper_spec.model, excitation, paper_spec.runup)
     assert result.verdict == "stable" and result.speeds[-1] > 0.99 * paper_spec.runup.speed_end
-    # the growing motion was suspected once and cleared (one check: the matrices do not depend on speed)
+    # one Floquet check, before the run (the matrices do not depend on speed): stable, so growth is forced
     assert len(result.floquet_checks) == 1 and result.floquet_checks[0]["max_real_per_s"] < 0
     assert parametric_stability(paper_spec.model, excitation, 0.0, 2400.0).stable
     unmodulated = model_run_up(paper_spec.model, Excitation(), paper_spec.runup)
@@ -76,3 +80,22 @@ def test_a_jeffcott_run_stops_at_its_bearing_clearance(paper_spec):
     assert "bearing clearance: the orbit at journal passed its radial clearance 3 µm" in result.message
     crossing = free.speeds[np.argmax(journal > 3e-6)]
     assert result.speeds[-1] == pytest.approx(crossing, abs=1.0)
+
+
+def test_a_modulated_shaft_line_checks_each_growth_at_its_own_speed():
+    # The speed-dependent whirl line (tests/builders.whirl_line: its forward mode goes unstable above the onset
+    # of its eigenvalues) with its bearings modulated (ε = 0.2, Ω_ex = 300 rad/s), run up to twice the onset:
+    # the growth past the onset is checked by Floquet at the speed it was seen (not before the run), found
+    # growing, and not called parametric, because the unmodulated system grows there too.
+    line = whirl_line()
+    speed_onset = onset(line)
+    result = ttmm_run_up(line, Excitation(0.2, 300.0), RunUp(0.0, 2.0 * speed_onset, 100.0))
+    assert result.verdict == "unstable" and "parametric" not in result.message
+    assert "unstable without the modulation too" in result.message
+    (check,) = result.floquet_checks
+    assert speed_onset < check["speed_rad_s"] < 1.5 * speed_onset and check["max_real_per_s"] > 0
+    assert check["max_real_per_s"] == pytest.approx(
+        floquet_growth(line, Excitation(0.2, 300.0), check["speed_rad_s"], 8, FloquetControl(basis="ritz"))[0],
+        rel=1e-12)
+    assert result.growth["max_real_unmodulated_per_s"] == pytest.approx(
+        largest_real_part(line, check["speed_rad_s"]).real, rel=1e-6)

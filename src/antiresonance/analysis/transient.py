@@ -19,9 +19,10 @@ The verdict.  A run stops and is reported as not stable
   is no reference (a run-up through the combination resonances Ω ± Ω_ex = ω_k grows well above it and is
   stable), so such a growth is only a suspicion: the largest Floquet exponent at that speed
   (:func:`~antiresonance.analysis.floquet.growth_rate`, the stability analysis's own check) decides.  A
-  positive one stops the run as a parametric instability; a negative one lets it go on, and the next
-  suspicion within ``CONFIRM_SPACING`` (2 %) of a speed found stable is not checked again (on a model whose
-  matrices do not depend on speed, one check holds for the whole run).
+  positive one stops the run as a parametric instability; a negative one lets it go on, and a suspicion
+  within ``CONFIRM_SPACING`` (2 %) of a speed already checked takes that check's answer.  On a model whose
+  matrices do not depend on speed one check, made before the run, holds for the whole run: when it is stable
+  no growth is looked for (it can only be forced).
 
 Its words give the speeds over which the amplitude grew, and the growth rate, frequency and direction of the
 growing motion measured from the motion itself (:func:`measured_whirl`: the spectral peak of :math:`w = y + iz`
@@ -168,14 +169,19 @@ def integrate(stepper: Stepper, excitation, runup: RunUp, control: StepControl =
                             n_steps // hist_every if hist_every else 0, hist_every, ring_every, limit)
     n_chunks = min(n_steps, max(chunks, math.ceil(runup.revolutions / CHECK_REVOLUTIONS)))
     bounds = np.linspace(0, n_steps, n_chunks + 1).astype(np.int64)
-    step, whirl, checks = 0, None, []
+    step, whirl, checks, reference = 0, None, [], floored(steady)
+    watch = True  # look for a growing motion between chunks
+    if excitation.active and not stepper.speed_dependent:  # one Floquet check holds for the whole run
+        checks.append({"speed_rad_s": float(runup.speed_start),
+                       "max_real_per_s": stepper.growth_rate(runup.speed_start, excitation)})
+        watch = checks[0]["max_real_per_s"] >= 0  # stable at every speed: any growth is forced
     for end in bounds[1:]:
         step = stepper.advance(state, step, int(end), recorder)
         if progress is not None:
             progress(step / n_steps)
         if recorder.counters[STATUS] != STATUS_OK:
             break
-        whirl = growing_motion(recorder, runup, steady)
+        whirl = growing_motion(recorder, runup, reference) if watch else None
         if whirl is not None and excitation.active:
             whirl = _parametric(stepper, excitation, runup, recorder, whirl, checks)
         if whirl is not None:
@@ -200,12 +206,23 @@ def integrate(stepper: Stepper, excitation, runup: RunUp, control: StepControl =
                        rule, verdict, growth, tuple(checks))
 
 
-def _steady_at(steady: Steady, speeds: np.ndarray) -> np.ndarray:
-    """Steady orbit radius (len(speeds), ns) at ``speeds``, floored at ``STEADY_FLOOR`` of each station's
-    largest (a station's anti-resonance is no reference for a motion's size)."""
-    radius = np.column_stack([np.interp(speeds, steady.speeds, steady.radius[:, s])
-                              for s in range(steady.radius.shape[1])])
-    return np.maximum(radius, STEADY_FLOOR * steady.radius.max(axis=0)[None, :])
+def floored(steady: Steady) -> Steady:
+    """``steady`` with each station's radius floored at ``STEADY_FLOOR`` of its largest (a station's
+    anti-resonance is no reference for a motion's size): the reference of :func:`growing_motion`."""
+    if not np.any(steady.radius > 0):  # no steady response to compare with: no reference (an empty one)
+        return steady._replace(speeds=steady.speeds[:0], radius=steady.radius[:0])
+    return steady._replace(radius=np.maximum(steady.radius, STEADY_FLOOR * steady.radius.max(axis=0)[None, :]))
+
+
+def _steady_at(reference: Steady, speeds: np.ndarray) -> np.ndarray:
+    """The :func:`floored` steady orbit radius (len(speeds), ns) at ``speeds``, interpolated linearly (held
+    beyond the ends, as ``np.interp``) for every station at once: it runs between every two chunks."""
+    grid = reference.speeds
+    if grid.size == 1:
+        return np.repeat(reference.radius, speeds.size, axis=0)
+    upper = np.clip(np.searchsorted(grid, speeds), 1, grid.size - 1)
+    weight = np.clip((speeds - grid[upper - 1]) / (grid[upper] - grid[upper - 1]), 0.0, 1.0)[:, None]
+    return reference.radius[upper - 1] * (1.0 - weight) + reference.radius[upper] * weight
 
 
 def _rising(values: np.ndarray) -> int:
@@ -214,23 +231,24 @@ def _rising(values: np.ndarray) -> int:
     return int(falls[-1] + 1) if falls.size else 0
 
 
-def growing_motion(recorder, runup: RunUp, steady: Steady) -> dict | None:
+def growing_motion(recorder, runup: RunUp, reference: Steady) -> dict | None:
     """The growing motion at the end of the revolutions recorded so far (module docstring), else None:
     ``{"first", "station", "ratio"}``, the first revolution of the growth, the station and its envelope over
-    the steady response.  The envelope is taken per block of ``BLOCK`` revolutions, so that a whirl slower than
-    the rotation (a few revolutions per period) shows its growth and not its beat with the unbalance response."""
+    the steady response (``reference``, :func:`floored`).  The envelope is taken per block of ``BLOCK``
+    revolutions, so that a whirl slower than the rotation (a few revolutions per period) shows its growth and not
+    its beat with the unbalance response."""
     used = int(recorder.counters[REVOLUTIONS])
     blocks = min(used, 4096) // BLOCK
-    if blocks < WHIRL_BLOCKS + 1 or not np.any(steady.radius > 0):
+    if blocks < WHIRL_BLOCKS + 1 or not reference.radius.size:
         return None
     last = recorder.envelope[used - BLOCK:used, :, 2].max(axis=0)
     speed = runup.speed_start + runup.acceleration * recorder.times[used - 1]
-    if np.max(last / _steady_at(steady, np.array([speed]))[0]) < WHIRL_RATIO:
+    if np.max(last / _steady_at(reference, np.array([speed]))[0]) < WHIRL_RATIO:
         return None  # the cheap test first: it runs between every two chunks
     begin = used - blocks * BLOCK
     radius = recorder.envelope[begin:used, :, 2].reshape(blocks, BLOCK, -1).max(axis=1)
     speeds = runup.speed_start + runup.acceleration * recorder.times[begin + BLOCK - 1:used:BLOCK]
-    ratio = radius / _steady_at(steady, speeds)
+    ratio = radius / _steady_at(reference, speeds)
     station = int(np.argmax(ratio[-1]))
     if ratio[-1, station] < WHIRL_RATIO:
         return None
@@ -242,15 +260,18 @@ def growing_motion(recorder, runup: RunUp, steady: Steady) -> dict | None:
 
 def _parametric(stepper, excitation, runup: RunUp, recorder, whirl: dict, checks: list) -> dict | None:
     """A growing motion of a modulated run (module docstring) confirmed by the Floquet exponents at the current
-    speed: ``whirl`` with its ``max_real_per_s`` when the largest is ≥ 0, else None.  Each check joins
-    ``checks`` as ``{"speed_rad_s", "max_real_per_s"}``."""
+    speed (or by a check already made within ``CONFIRM_SPACING`` of it, or at any speed when the stepper's
+    matrices do not depend on speed): ``whirl`` with the check's ``max_real_per_s`` and ``speed_rad_s`` when the
+    largest is ≥ 0, else None.  A new check joins ``checks`` as ``{"speed_rad_s", "max_real_per_s"}``."""
     speed = runup.speed_start + runup.acceleration * recorder.times[int(recorder.counters[REVOLUTIONS]) - 1]
-    if any(not stepper.speed_dependent or abs(speed - done["speed_rad_s"]) <= CONFIRM_SPACING * speed
-           for done in checks):
-        return None
-    rate = stepper.growth_rate(speed, excitation)
-    checks.append({"speed_rad_s": float(speed), "max_real_per_s": rate})
-    return None if rate < 0 else {**whirl, "max_real_per_s": rate, "speed_rad_s": speed}
+    near = [done for done in checks
+            if not stepper.speed_dependent or abs(speed - done["speed_rad_s"]) <= CONFIRM_SPACING * speed]
+    if near:
+        check = near[-1]
+    else:
+        check = {"speed_rad_s": float(speed), "max_real_per_s": stepper.growth_rate(speed, excitation)}
+        checks.append(check)
+    return None if check["max_real_per_s"] < 0 else {**whirl, **check}
 
 
 def measured_whirl(recorder, steps: int, station: int, t_begin: float) -> tuple[float, float]:
@@ -355,7 +376,14 @@ def _verdict(stepper, excitation, runup, recorder, steps, steady, times, envelop
         return parts
 
     words = "; ".join([grew, *described("growing ")])
-    kind = "parametric instability: " if excitation.active and largest >= 0 else ""
+    kind = ""
+    if excitation.active and largest >= 0:  # parametric, unless the unmodulated system grows there too
+        frozen = stepper.growth_rate(at, excitation.scaled(0.0))
+        growth["max_real_unmodulated_per_s"] = _finite(frozen)
+        if frozen < 0:
+            kind = "parametric instability: "
+        else:
+            words += f"; unstable without the modulation too (largest eigenvalue real part {frozen:.3g} 1/s)"
     if whirl is not None:
         return "unstable", (f"unstable: {kind}{words}, {whirl['ratio']:.3g}× the steady response"), growth
     stopper = int(recorder.counters[STOP_STATION])
