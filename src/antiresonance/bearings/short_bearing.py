@@ -49,6 +49,7 @@ frame mapping independently of the book's sign conventions.
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.optimize import brentq
@@ -57,6 +58,9 @@ from ..errors import InputError, require
 from .coefficients import BearingCoefficients
 from .frames import from_load_frame, journal_position, load_vector
 from .geometry import JournalBearing
+
+if TYPE_CHECKING:  # the table module imports this one's neighbours: the name only, for the annotation
+    from .speed_table import SpeedTable
 
 
 def load_capacity(eccentricity: float) -> float:
