@@ -482,7 +482,7 @@ def floquet_growth(model, excitation: Excitation, speed: float, n_modes: int | N
     :math:`\ln|\mu_{max}|/T`, the same as :func:`floquet`'s, and the frequency :math:`|\arg\mu_{max}|/T` is
     known modulo Ω_ex only (in [0, Ω_ex/2]: the motion's frequency is it or Ω_ex minus it; Ω_ex/2 at a principal
     parametric resonance)."""
-    system = model.system(speed) if model.speed_dependent else model.system()
+    system = model.system(speed)  # a model whose matrices do not depend on speed ignores the speed
     if control.basis == "ritz" and n_modes is not None and n_modes < system.n_dof:  # no full eigen-solve needed
         basis = Basis(*_ritz_columns(system, n_modes), n_modes, n_modes)
     else:
@@ -508,6 +508,5 @@ def growth_rate(model, excitation, speed: float, n_modes: int = 8) -> float:
     """Largest real part (1/s, > 0: unstable) at ``speed`` of the eigenvalues of ``model``, or, with the bearings
     modulated by ``excitation``, of its Floquet exponents (on :func:`floquet_basis`)."""
     if not excitation.active:
-        system = model.system(speed) if model.speed_dependent else model.system()
-        return float(np.max(np.linalg.eigvals(system.state_matrix()).real))
+        return float(np.max(np.linalg.eigvals(model.system(speed).state_matrix()).real))
     return floquet_growth(model, excitation, speed, floquet_basis(model, n_modes), FloquetControl(basis="ritz"))[0]

@@ -45,13 +45,15 @@ PARAMETRIC_TOLERANCE = 5e-3  # relative width to which a parametric onset is bis
 @dataclass(frozen=True, eq=False)
 class ParametricStability:
     """The Floquet verdict of the modulated system (module docstring): ``checks``, the rows
-    ``{"speed_rad_s", "reason", "max_real_per_s", "frequency_rad_s", "stable"}`` ascending in speed, and the
-    ``onset_speed`` (rad/s) of the first unstable band, None when every check is stable."""
+    ``{"speed_rad_s", "reason", "max_real_per_s", "frequency_rad_s", "stable"}`` ascending in speed, the
+    ``onset_speed`` (rad/s) of the first unstable band, None when every check is stable, and whether the
+    model's matrices depend on speed (if not, its one check holds at every speed)."""
 
     checks: tuple
     excitation: object
     basis: str
     onset_speed: float | None
+    speed_dependent: bool
 
     def unstable_in(self, low: float, high: float) -> list[dict]:
         return [row for row in self.checks if not row["stable"] and low <= row["speed_rad_s"] <= high]
@@ -60,30 +62,36 @@ class ParametricStability:
     def stable(self) -> bool:
         return all(row["stable"] for row in self.checks)
 
-    @property
-    def speed_independent(self) -> bool:
-        """One check for every speed: the model's matrices do not depend on speed."""
-        return len(self.checks) == 1 and self.checks[0]["reason"] != "grid"
-
     def message(self) -> str:
         top = max(self.checks, key=lambda row: row["max_real_per_s"])
-        count = ("one check, the matrices do not depend on speed" if self.speed_independent else
-                 f"{len(self.checks)} checked speeds")
+        count = (f"{len(self.checks)} checked speeds" if self.speed_dependent else
+                 "one check, the matrices do not depend on speed")
         where = f"ε = {self.excitation.eps:g}, Ω_ex = {self.excitation.omega_ex:.4g} rad/s, {count}, {self.basis}"
-        at = "" if self.speed_independent else f" at {top['speed_rad_s']:.1f} rad/s"
+        at = f" at {top['speed_rad_s']:.1f} rad/s" if self.speed_dependent else ""
         largest = (f"largest exponent real part {top['max_real_per_s']:.3g} 1/s{at}, frequency "
                    f"{abs(top['frequency_rad_s']):.1f} rad/s")
         if self.stable:
             return f"parametric (Floquet, {where}): stable, {largest}"
         bad = [row["speed_rad_s"] for row in self.checks if not row["stable"]]
-        band = ("at every speed" if self.speed_independent else
-                f"from {self.onset_speed:.1f} rad/s (unstable at {len(bad)} of the checked speeds, "
-                f"{min(bad):.1f}–{max(bad):.1f} rad/s)")
+        band = (f"from {self.onset_speed:.1f} rad/s (unstable at {len(bad)} of the checked speeds, "
+                f"{min(bad):.1f}–{max(bad):.1f} rad/s)" if self.speed_dependent else "at every speed")
         return f"parametric (Floquet, {where}): UNSTABLE {band}; {largest}"
 
     def to_dict(self) -> dict:
         return {"stable": self.stable, "onset_speed_rad_s": self.onset_speed, "basis": self.basis,
                 "checks": list(self.checks), "message": self.message()}
+
+
+def bisect_onset(unstable, low: float, high: float, tolerance: float) -> tuple[float, float]:
+    """(stable, unstable) speeds no farther apart than ``tolerance`` × the unstable one, bisected from ``low``
+    (stable) and ``high`` (unstable: ``unstable(high)`` is True) on the predicate ``unstable(speed)``."""
+    while high - low > tolerance * high:
+        middle = 0.5 * (low + high)
+        if unstable(middle):
+            high = middle
+        else:
+            low = middle
+    return low, high
 
 
 def parametric_stability(model, excitation, low: float, high: float, n_modes: int = 8) -> ParametricStability:
@@ -97,15 +105,10 @@ def parametric_stability(model, excitation, low: float, high: float, n_modes: in
     if first is not None:
         onset = checks[first]["speed_rad_s"]
         if first > 0 and model.speed_dependent:
-            below = checks[first - 1]["speed_rad_s"]
-            while onset - below > PARAMETRIC_TOLERANCE * onset:
-                middle = 0.5 * (below + onset)
-                if floquet_growth(model, excitation, middle, basis, control)[0] >= 0:
-                    onset = middle
-                else:
-                    below = middle
+            onset = bisect_onset(lambda speed: floquet_growth(model, excitation, speed, basis, control)[0] >= 0,
+                                 checks[first - 1]["speed_rad_s"], onset, PARAMETRIC_TOLERANCE)[1]
     words = "full state" if basis is None else f"{basis} Ritz modes"
-    return ParametricStability(tuple(checks), excitation, words, onset)
+    return ParametricStability(tuple(checks), excitation, words, onset, model.speed_dependent)
 
 
 @dataclass(frozen=True, eq=False)
@@ -206,13 +209,8 @@ def stability_threshold(model, speeds, n_modes: int = 8, operating: tuple[float,
         onset, onset_frequency = float(speeds[0]), float(frequency[0])
     elif np.any(unstable):
         k = int(np.argmax(unstable))
-        low, high = float(speeds[k - 1]), float(speeds[k])
-        while high - low > ONSET_TOLERANCE * high:
-            middle = 0.5 * (low + high)
-            if least_damped(model, middle, n_modes)[0] < -DELTA_FLOOR:
-                high = middle
-            else:
-                low = middle
+        low, high = bisect_onset(lambda speed: least_damped(model, speed, n_modes)[0] < -DELTA_FLOOR,
+                                 float(speeds[k - 1]), float(speeds[k]), ONSET_TOLERANCE)
         onset = 0.5 * (low + high)
         onset_frequency = least_damped(model, high, n_modes)[1]
     parameters = {key: value for key, value in model.system(float(speeds[0])).parameters.items()

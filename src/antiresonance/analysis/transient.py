@@ -52,7 +52,7 @@ WHIRL_BLOCKS = 6  # blocks of uninterrupted growth that make a growing motion
 STEADY_FLOOR = 0.05  # fraction of a station's largest steady amplitude below which its steady response is floored
 CHECK_REVOLUTIONS = 200  # at most this many revolutions between two checks for a growing motion
 RING_SAMPLES_PER_PERIOD = 8  # samples of the ring per period of the fastest forcing
-CONFIRM_SPACING = 0.02  # a suspicion within this fraction of a speed the Floquet check found stable is not rechecked
+CONFIRM_SPACING = 0.02  # a suspicion within this fraction of a checked speed takes that Floquet check's answer
 VERDICTS = ("stable", "unstable", "amplitude limit", "numerical")
 
 
@@ -71,8 +71,9 @@ class RunUpResult:
     """Envelope of a run-up: ``envelope`` (revolution, station, component y|z|r), m, at ``speeds`` (rad/s).
 
     ``verdict`` is one of ``VERDICTS``; ``growth`` describes the growing motion of a run that was stopped
-    (speeds, growth rate, frequency, station), else None; ``floquet_checks`` the Floquet checks of the growing
-    motions of a modulated run ``{"speed_rad_s", "max_real_per_s"}`` (module docstring)."""
+    (speeds, growth rate, frequency, station), else None; ``floquet_checks`` the Floquet checks of a modulated
+    run ``{"speed_rad_s", "max_real_per_s"}``: the one before the run, or those of its growing motions
+    (module docstring)."""
 
     speeds: np.ndarray
     times: np.ndarray
@@ -215,14 +216,9 @@ def floored(steady: Steady) -> Steady:
 
 
 def _steady_at(reference: Steady, speeds: np.ndarray) -> np.ndarray:
-    """The :func:`floored` steady orbit radius (len(speeds), ns) at ``speeds``, interpolated linearly (held
-    beyond the ends, as ``np.interp``) for every station at once: it runs between every two chunks."""
-    grid = reference.speeds
-    if grid.size == 1:
-        return np.repeat(reference.radius, speeds.size, axis=0)
-    upper = np.clip(np.searchsorted(grid, speeds), 1, grid.size - 1)
-    weight = np.clip((speeds - grid[upper - 1]) / (grid[upper] - grid[upper - 1]), 0.0, 1.0)[:, None]
-    return reference.radius[upper - 1] * (1.0 - weight) + reference.radius[upper] * weight
+    """The :func:`floored` steady orbit radius (len(speeds), ns) at ``speeds``."""
+    return np.column_stack([np.interp(speeds, reference.speeds, reference.radius[:, s])
+                            for s in range(reference.radius.shape[1])])
 
 
 def _rising(values: np.ndarray) -> int:
