@@ -128,6 +128,26 @@ def test_existing_scheduler_by_address(client, jeffcott, tmp_path):
     assert result.to_dict()["values"]["decay_rate"][0][1] == pytest.approx(local.values["decay_rate"][0, 1])
 
 
+@pytest.mark.parametrize("address", ["tls://127.0.0.1:9", "inproc://x", "nonsense://x"])
+def test_an_address_no_client_can_use_ends_in_one_line(address, tmp_path):
+    # A Client whose construction fails (a tls address without a TLS configuration, an inproc one without its
+    # scheme's parts, an unknown scheme) used to close itself when collected, 10 s later, printing a
+    # TimeoutError traceback after the one-line error.
+    import subprocess
+    import sys
+
+    from conftest import ROOT
+
+    model = str(ROOT / "examples" / "jeffcott.toml")
+    process = subprocess.run([sys.executable, "-m", "antiresonance.cli", "map", model,
+                              "--omega-ex", "1000:1400:3", "--eps", "0.1:0.5:3", "--no-progress",
+                              "--out", str(tmp_path / "m.nc"), "--scheduler", address],
+                             capture_output=True, text=True, timeout=120)
+    assert process.returncode == 2
+    assert len(process.stderr.strip().splitlines()) == 1 and "Traceback" not in process.stderr
+    assert process.stderr.startswith(f"antiresonance: error: --scheduler = '{address}'")
+
+
 LEGACY_MAP = ["map", "examples/jeffcott.toml", "--omega-ex", "1300:1400:2", "--eps", "0.4:0.8:2", "--speed",
               "critical1", "--no-progress", "--json"]
 LEGACY_RUNUP = ["--kind", "runup", "--output", "disc_y", "--operating-max", "260", "--set", "runup.speed_start=200.0",

@@ -33,10 +33,12 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
             try:
                 client = Client(scheduler, timeout=f"{CONNECT_TIMEOUT}s", set_as_default=False)
             except (OSError, TimeoutError) as error:
+                _close_unfinished(error, Client)
                 raise InputError("--scheduler", scheduler, f"no Dask scheduler answered within {CONNECT_TIMEOUT:g} s "
                                                            f"({type(error).__name__}): start one or check the "
                                                            "address (tcp://host:8786)") from None
             except (ValueError, TypeError) as error:
+                _close_unfinished(error, Client)
                 raise InputError("--scheduler", scheduler, f"not a scheduler address ({error}): expected "
                                                            "tcp://host:port") from None
         with client:
@@ -55,10 +57,24 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
             _close(client, cluster)
 
 
+def _close_unfinished(error: BaseException, client_type) -> None:
+    """Close the half-made Client whose construction raised ``error`` (found in the traceback's frames): left
+    alone, it closes itself when collected, waiting 10 s and printing a traceback (a ``tls://`` address without
+    a TLS configuration, an unknown scheme)."""
+    frame = error.__traceback__
+    while frame is not None:
+        client = frame.tb_frame.f_locals.get("self")
+        if isinstance(client, client_type):
+            try:
+                client.close(timeout=CLOSE_TIMEOUT)
+            except Exception:  # noqa: BLE001 - it never connected: nothing of it is worth a second error
+                pass
+        frame = frame.tb_next
+
+
 def check_address(scheduler: str) -> None:
-    """Refuse a scheduler address that is not ``scheme://host:port`` of a Dask comm backend before a Client is
-    made of it (a Client whose construction failed still closes itself when collected, waiting 10 s and printing
-    a traceback); ``inproc://`` addresses need no port."""
+    """Refuse a scheduler address that is not ``scheme://host:port`` of a Dask comm backend, before anything
+    runs (``map`` checks it even when every point is already done); ``inproc://`` addresses need no port."""
     from distributed.comm import parse_address
     from distributed.comm.addressing import parse_host_port
     from distributed.comm.registry import get_backend
