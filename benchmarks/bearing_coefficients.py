@@ -19,7 +19,6 @@ from antiresonance.bearings import geometry
 from antiresonance.bearings.equilibrium import bearing_coefficients, coefficient_table
 from antiresonance.bearings.reynolds import FilmModel, Grid
 
-
 ROSS_SECONDS = 19.0  # benchmarks/ross_reference.py, ROSS 2.3.0, this machine, 2026-12-13
 
 

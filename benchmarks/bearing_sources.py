@@ -21,9 +21,9 @@ os.environ["ANTIRESONANCE_CACHE"] = tempfile.mkdtemp(prefix="antiresonance-beari
 
 import numpy as np  # noqa: E402
 
-from antiresonance.analysis.ttmm import ttmm_run_up  # noqa: E402
-from antiresonance.io.bearing_file import load_bearing_file  # noqa: E402
-from antiresonance.io.model_file import load_model  # noqa: E402
+from antiresonance.analysis.transient.ttmm import ttmm_run_up
+from antiresonance.io.bearing_file import load_bearing_file
+from antiresonance.io.model_file import load_model
 
 ROOT = Path(__file__).resolve().parents[1]
 TURBINE = ROOT / "examples" / "turbine.toml"

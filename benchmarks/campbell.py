@@ -1,5 +1,5 @@
 """Campbell diagram timing: 50 speeds of examples/turbine.toml by the assembled-matrix eigensolution
-(antiresonance.analysis.campbell), against the transfer-matrix roots (antiresonance.analysis.transfer_matrix.
+(antiresonance.analysis.linear.campbell), against the transfer-matrix roots (antiresonance.analysis.linear.transfer_matrix.
 campbell, timed on 2 speeds and scaled to 50), and ROSS ``run_campbell`` on the ROSS tutorial rotor where ROSS is
 importable (its recorded time otherwise, from benchmarks/ross_tutorial.py).
 
@@ -18,9 +18,9 @@ from pathlib import Path  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from antiresonance.analysis import transfer_matrix  # noqa: E402
-from antiresonance.analysis.campbell import campbell  # noqa: E402
-from antiresonance.io.model_file import load_model  # noqa: E402
+from antiresonance.analysis.linear import transfer_matrix
+from antiresonance.analysis.linear.campbell import campbell
+from antiresonance.io.model_file import load_model
 
 ROOT = Path(__file__).resolve().parents[1]
 ROSS_RECORDED_S = 16.4  # ROSS 2.3.0 run_campbell, 50 speeds, tutorial rotor split 4 (benchmarks/ross_tutorial.py)

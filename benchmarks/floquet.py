@@ -18,9 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
-from antiresonance.analysis.maps import FLOQUET_MAP, RUNUP_MAP, DesignProblem, floquet_map
-from antiresonance.analysis.floquet import FloquetControl, floquet, monodromy, steps_per_period
-from antiresonance.analysis.runup import RunUp
+from antiresonance.analysis.design.maps import FLOQUET_MAP, RUNUP_MAP, DesignProblem, floquet_map
+from antiresonance.analysis.periodic.floquet import FloquetControl, floquet, monodromy, steps_per_period
+from antiresonance.analysis.transient.runup import RunUp
 from antiresonance.io.model_file import load_model
 from antiresonance.sweeps.cluster import dask_client
 from antiresonance.sweeps.maps import run_map

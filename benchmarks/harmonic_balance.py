@@ -20,10 +20,10 @@ from pathlib import Path
 import numpy as np
 import scipy.sparse.linalg as spla
 
-from antiresonance.analysis.floquet_hill import hill_exponent
-from antiresonance.analysis.harmonic_balance import HarmonicControl, harmonic_balance
-from antiresonance.analysis.periodic_system import periodic_system
-from antiresonance.analysis.transfer_matrix import unbalance_response
+from antiresonance.analysis.linear.transfer_matrix import unbalance_response
+from antiresonance.analysis.periodic.harmonic_balance import HarmonicControl, harmonic_balance
+from antiresonance.analysis.periodic.hill import hill_exponent
+from antiresonance.analysis.periodic.system import periodic_system
 from antiresonance.io.model_file import load_model
 
 MODEL = Path(__file__).resolve().parents[1] / "examples" / "turbine.toml"

@@ -24,10 +24,11 @@ import numpy as np
 from numba import njit
 from scipy.integrate import solve_ivp
 
-from antiresonance.analysis.peaks import peak_of
-from antiresonance.analysis.response import steady_state
-from antiresonance.analysis.runup import RunUp, StepControl, run_up
+from antiresonance.analysis.linear.peaks import peak_of
+from antiresonance.analysis.linear.response import steady_state
+from antiresonance.analysis.transient.runup import RunUp, run_up
 from antiresonance.io.model_file import load_model
+from antiresonance.solvers.step_rule import StepControl
 
 MODEL = Path(__file__).resolve().parents[1] / "examples" / "jeffcott.toml"
 

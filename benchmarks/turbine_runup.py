@@ -20,13 +20,13 @@ os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
-from antiresonance.analysis.runup import RunUp  # noqa: E402
-from antiresonance.analysis.ttmm import initial_state, transfer_operands, ttmm_run_up  # noqa: E402
-from antiresonance.bearings.excitation import Excitation  # noqa: E402
-from antiresonance.io.model_file import load_model  # noqa: E402
-from antiresonance.models.shaft_line import Segment, ShaftLine, discretise  # noqa: E402
-from antiresonance.solvers.envelope import new_recorder  # noqa: E402
-from antiresonance.solvers.ttmm import ttmm_chunk  # noqa: E402
+from antiresonance.analysis.transient.runup import RunUp
+from antiresonance.analysis.transient.ttmm import initial_state, transfer_operands, ttmm_run_up
+from antiresonance.bearings.excitation import Excitation
+from antiresonance.io.model_file import load_model
+from antiresonance.models.shaft_line import Segment, ShaftLine, discretise
+from antiresonance.solvers.envelope import new_recorder
+from antiresonance.solvers.ttmm import ttmm_chunk
 
 ROOT = Path(__file__).resolve().parents[1]
 ROSS_SECONDS_PER_STEP = 1.84 / 5000  # benchmarks/ross_crosscheck.py: 5000 Newmark steps, 102 dof (17 nodes)

@@ -7,9 +7,9 @@ import sys
 from dataclasses import replace
 from pathlib import Path
 
-from antiresonance.analysis.modes import modes
-from antiresonance.analysis.peaks import peak_of
-from antiresonance.analysis.runup import RunUp, run_up
+from antiresonance.analysis.linear.modes import modes
+from antiresonance.analysis.linear.peaks import peak_of
+from antiresonance.analysis.transient.runup import RunUp, run_up
 from antiresonance.io.model_file import load_model
 
 spec = load_model(Path(__file__).with_name("jeffcott.toml"))

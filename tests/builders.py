@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from scipy.optimize import brentq
 
-from antiresonance.analysis.modes import modes
+from antiresonance.analysis.linear.modes import modes
 from antiresonance.models.shaft_line import AddedMass, Segment, ShaftLine, StationBearing, Unbalance, discretise
 from antiresonance.models.system import RotorSystem, Station
 

@@ -6,6 +6,9 @@ Run as a script to print the counts and every offending edge::
 
 Every ``import`` statement counts, including those inside functions (an import moved into a function to
 dodge a circle is still a circle).  Layers, lowest first: a module may import from its own layer or below.
+Inside ``analysis`` the same holds for its rooms (``ROOMS``, lowest first: the old-path table ``moved``, then
+``linear`` ← ``periodic`` ← ``transient`` ← ``methods`` ← ``design``); every room's ``__init__`` names each of
+its modules, and every import names a module that exists (nothing inside uses the deprecated old paths).
 """
 
 from __future__ import annotations
@@ -21,6 +24,9 @@ LAYERS = ["errors", "units", "solvers", "bearings", "models", "analysis", "io", 
           "reproduce", "commands", "cli"]
 # the top-level package (``antiresonance/__init__``) and its ``data`` folder are below everything
 BOTTOM = {"antiresonance", "data"}
+ANALYSIS = "antiresonance.analysis"
+DEPRECATED_PATHS_TEST = "tests/analysis/test_moved.py"  # the one file that imports the old paths on purpose
+ROOMS = ["moved", "linear", "periodic", "transient", "methods", "design"]  # the face (analysis/__init__) is above
 
 
 def module_name(path: Path) -> str:
@@ -32,6 +38,16 @@ def layer(module: str) -> int:
     parts = module.split(".")
     top = parts[1] if len(parts) > 1 else "antiresonance"
     return -1 if top in BOTTOM else LAYERS.index(top)
+
+
+def room(module: str) -> int | None:
+    """Index of ``module``'s room of ``analysis`` in ``ROOMS`` (len(ROOMS) for the face), None outside it."""
+    if module == ANALYSIS:
+        return len(ROOMS)
+    if not module.startswith(ANALYSIS + "."):
+        return None
+    top = module.split(".")[2]
+    return ROOMS.index(top) if top in ROOMS else None
 
 
 def _imports(path: Path, modules: set[str]):
@@ -68,22 +84,43 @@ def analyse() -> dict[str, list]:
     files = {module_name(p): p for p in PACKAGE.rglob("*.py")}
     modules = set(files)
     graph: dict[str, set[str]] = defaultdict(set)
-    upward, private_uses = [], []
+    upward, private_uses, rooms, missing = [], [], [], []  # missing: imports of no module (a deprecated path)
     for name, path in files.items():
         for target, imported in _imports(path, modules):
             if target == name:
                 continue
+            if target not in modules or (imported and target == ANALYSIS):
+                missing.append(f"{name} imports {target}" + (f".{imported}" if imported else ""))
             graph[name].add(target)
             if layer(target) > layer(name):
                 upward.append(f"{name} -> {target}")
+            if room(name) is not None and room(target) is not None and room(target) > room(name):
+                rooms.append(f"{name} -> {target}")
             if private(imported):
                 private_uses.append(f"{name} uses {target}.{imported}")
-    for path in (ROOT / "tests").rglob("*.py"):
-        for target, imported in _imports(path, modules):
-            if private(imported):
-                private_uses.append(f"tests/{path.relative_to(ROOT / 'tests')} uses {target}.{imported}")
+    for folder in ("tests", "benchmarks", "examples", "docs"):
+        for path in (ROOT / folder).rglob("*.py"):
+            where = f"{folder}/{path.relative_to(ROOT / folder)}"
+            if where == DEPRECATED_PATHS_TEST:
+                continue
+            for target, imported in _imports(path, modules):
+                if private(imported):
+                    private_uses.append(f"{where} uses {target}.{imported}")
+                if target not in modules or (imported and target == ANALYSIS):
+                    missing.append(f"{where} imports {target}" + (f".{imported}" if imported else ""))
+    unlisted = [f"{package}.{module}" for package, module in _room_modules(files)
+                if f"``{module}``" not in (ast.get_docstring(ast.parse(files[package].read_text())) or "")]
     return {"circles": sorted(_cycles(graph)), "upward": sorted(set(upward)),
-            "private": sorted(set(private_uses))}
+            "private": sorted(set(private_uses)), "rooms": sorted(set(rooms)),
+            "missing modules": sorted(set(missing)), "unlisted in their room": sorted(unlisted)}
+
+
+def _room_modules(files: dict[str, Path]):
+    """(room package, module name) for every module of a room of ``analysis`` (and the rooms of the face)."""
+    for name in files:
+        package, _, module = name.rpartition(".")
+        if package.startswith(ANALYSIS) and package in files and module != "moved":
+            yield package, module
 
 
 def _cycles(graph: dict[str, set[str]]) -> list[str]:
@@ -128,6 +165,18 @@ def test_no_upward_imports():
 
 def test_no_private_names_across_modules():
     assert analyse()["private"] == []
+
+
+def test_analysis_rooms_import_one_way():
+    assert analyse()["rooms"] == []
+
+
+def test_every_import_names_a_module():
+    assert analyse()["missing modules"] == []
+
+
+def test_every_room_names_its_modules():
+    assert analyse()["unlisted in their room"] == []
 
 
 if __name__ == "__main__":

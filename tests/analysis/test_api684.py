@@ -6,9 +6,9 @@ import pytest
 from builders import ross_tutorial
 from scipy.optimize import brentq, minimize_scalar
 
-from antiresonance.analysis.api684 import assessment, required_separation_margin, separation_margin
-from antiresonance.analysis.response import dof_curves, station_amplitudes, station_response, unbalance_response
-from antiresonance.analysis.transfer_matrix import unbalance_response as line_response
+from antiresonance.analysis.linear.api684 import assessment, required_separation_margin, separation_margin
+from antiresonance.analysis.linear.response import dof_curves, station_amplitudes, station_response, unbalance_response
+from antiresonance.analysis.linear.transfer_matrix import unbalance_response as line_response
 from antiresonance.models.system import RotorSystem, Station
 
 
@@ -76,7 +76,7 @@ def test_shaft_line_peaks_are_refined_and_listed_once():
     assert len(result.peaks) <= 4 * len(result.curves())
     assert set(result.peaks[0]) >= {"dof", "speed_rad_s", "amplitude_m", "near", "near_speed_rad_s", "interior"}
     row = max((p for p in result.peaks if p["dof"] == "disk2_r"), key=lambda p: p["amplitude_m"])
-    from antiresonance.analysis.transfer_matrix import station_response as line_station
+    from antiresonance.analysis.linear.transfer_matrix import station_response as line_station
 
     index = result.station_names.index("disk2")
     radius = lambda s: station_amplitudes(line_station(line, np.array([s])))[0][0, index, 2]  # noqa: E731

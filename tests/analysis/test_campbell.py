@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 from builders import ross_tutorial
 
-from antiresonance.analysis import transfer_matrix
-from antiresonance.analysis.campbell import campbell
-from antiresonance.analysis.eigen import damped_modes, mac
-from antiresonance.analysis.modes import modes
+from antiresonance.analysis.linear import transfer_matrix
+from antiresonance.analysis.linear.campbell import campbell
+from antiresonance.analysis.linear.eigen import damped_modes, mac
+from antiresonance.analysis.linear.modes import modes
 
 
 @pytest.fixture(scope="module")

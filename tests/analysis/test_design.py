@@ -5,17 +5,17 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from builders import two_dof
 
-from antiresonance.analysis.design import Constraints, anti_resonance, recommend
-from antiresonance.analysis.maps import DesignProblem, floquet_map, runup_point
-from antiresonance.analysis.rules import instability_bands, rule_frequencies
-from antiresonance.analysis.averaging import averaged_decay_rate
-from antiresonance.analysis.modes import modes
-from antiresonance.analysis.runup import RunUp
+from antiresonance.analysis.design.maps import DesignProblem, floquet_map, runup_point
+from antiresonance.analysis.design.recommendation import Constraints, anti_resonance, recommend
+from antiresonance.analysis.design.rules import instability_bands, rule_frequencies
+from antiresonance.analysis.linear.modes import modes
+from antiresonance.analysis.periodic.averaging import averaged_decay_rate
+from antiresonance.analysis.transient.runup import RunUp
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.errors import InputError
 from antiresonance.io.model_file import load_model
-from builders import two_dof
 
 OMEGA0 = 240.0
 SHORT_RUNUP = RunUp(170.0, 300.0, 20.0)  # through the 1st critical (233 rad/s) only
@@ -100,8 +100,8 @@ def test_recommend_inside_constraints(jeffcott):
 
 
 def test_at_depth_keeps_the_damping_ratio(jeffcott):
-    from antiresonance.analysis.maps import at_depth, floquet_line
-    from antiresonance.analysis.floquet import floquet
+    from antiresonance.analysis.design.maps import at_depth, floquet_line
+    from antiresonance.analysis.periodic.floquet import floquet
 
     template = Excitation(eps=0.4, eps_c=0.2, omega_ex=1300.0, phase_c=0.5)
     point = at_depth(template, 0.8, 1400.0)
@@ -117,10 +117,11 @@ def test_runup_point_of_a_shaft_line_runs_ttmm():
     followed along the speed, not RK4 on the system frozen at one speed: its numbers are those of
     ``ttmm_run_up``, and differ from the frozen system's (the tables stiffen by 60 % up to 1000 rad/s;
     measured operating-range maximum 0.488 mm against 0.296 mm frozen at 100 rad/s)."""
-    from antiresonance.analysis.runup import first_critical_peak
-    from antiresonance.analysis.ttmm import ttmm_run_up
-    from antiresonance.commands.options import resolve_speed
     from builders import make_rotor
+
+    from antiresonance.analysis.transient.runup import first_critical_peak
+    from antiresonance.analysis.transient.ttmm import ttmm_run_up
+    from antiresonance.commands.options import resolve_speed
 
     line = make_rotor()
     runup, excitation = RunUp(100.0, 500.0, 200.0), Excitation(eps=0.3, omega_ex=700.0)
@@ -156,7 +157,7 @@ def test_target_mode_objective(jeffcott):
 def test_ranked_points_best_first_without_unstable_neighbours():
     """The Floquet map's ranking: decay rate descending over stable points whose Ω_ex neighbours are stable;
     ``best`` is its first."""
-    from antiresonance.analysis.maps import FLOQUET_MAP, DesignMap
+    from antiresonance.analysis.design.maps import FLOQUET_MAP, DesignMap
 
     decay = np.array([[1.0, 5.0], [4.0, 2.0], [9.0, 3.0], [6.0, 7.0]])
     max_real = -np.ones_like(decay)
@@ -172,7 +173,7 @@ def test_recommend_checks_the_whole_range(jeffcott, objective):
     """With the whole-range checks the chosen point passes them (Floquet-stable, harmonic-balance operating
     maximum not above the unmodulated one); ``decay`` stops at the first passing candidate, ``operating-max``
     tries all and takes the smallest operating maximum of those that pass."""
-    from antiresonance.analysis.design import WholeRange
+    from antiresonance.analysis.design.recommendation import WholeRange
 
     system, excitation = jeffcott
     whole = WholeRange(np.linspace(SHORT_RUNUP.speed_start, SHORT_RUNUP.speed_end, 131), "disc_r", candidates=3,

@@ -5,10 +5,10 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-
 from builders import make_rotor, two_dof
-from antiresonance.analysis.design_constraints import (flat_objective, resonance_speeds, stability_speeds,
-                                                       target_mode, verify_design)
+
+from antiresonance.analysis.design.constraints import flat_objective, target_mode, verify_design
+from antiresonance.analysis.periodic.range_stability import resonance_speeds, stability_speeds
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.io.model_file import load_model
 
@@ -70,7 +70,7 @@ def test_flat_objective():
 def test_stability_map_of_a_principal_resonance():
     """2-DOF textbook system, ε = 0.1: unstable only near Ω_ex = 2ω1 (band about ±0.005 ω1 wide at this depth),
     the same at every speed (its matrices do not depend on speed)."""
-    from antiresonance.analysis.design_constraints import stability_map
+    from antiresonance.analysis.periodic.range_stability import stability_map
 
     system = two_dof()
     omega1 = float(np.sort(np.abs(np.linalg.eigvals(system.state_matrix()).imag))[0])
@@ -84,7 +84,7 @@ def test_averaging_curve_of_the_target_mode():
     """The design figure's averaging curve follows the target mode: on the textbook 2-DOF system (modes damped
     0.001 and 0.05 1/s) near the difference combination, the target = mode 2 curve is mode 2's exponent, not the
     group's least-damped one; far from it, each is its mode's unmodulated decay rate."""
-    from antiresonance.analysis.averaging import averaged_decay_rate, modal_form
+    from antiresonance.analysis.periodic.averaging import averaged_decay_rate, modal_form
 
     system = two_dof()
     law = Excitation(eps=0.03, omega_ex=1.0)

@@ -5,13 +5,21 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-
 from builders import chain, two_dof
-from antiresonance.analysis.averaging import averaged_decay_rate
-from antiresonance.analysis.floquet import (RESOLUTION, FloquetControl, first_order_terms, floquet,
-                                            floquet_convergence, floquet_path, monodromy, steps_per_period)
-from antiresonance.analysis.modes import modes
-from antiresonance.analysis.runup import RunUp, run_up
+
+from antiresonance.analysis.linear.modes import modes
+from antiresonance.analysis.periodic.averaging import averaged_decay_rate
+from antiresonance.analysis.periodic.floquet import (
+    RESOLUTION,
+    FloquetControl,
+    first_order_terms,
+    floquet,
+    floquet_convergence,
+    floquet_path,
+    monodromy,
+    steps_per_period,
+)
+from antiresonance.analysis.transient.runup import RunUp, run_up
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.io.model_file import load_model
 from antiresonance.solvers.monodromy import propagate_reference
@@ -215,7 +223,7 @@ def test_coefficient_table_law_equals_the_sine_law(jeffcott):
 
 
 def test_waveform_rows_realigned_to_a_wider_table():
-    from antiresonance.analysis.floquet import aligned_rows
+    from antiresonance.analysis.periodic.floquet import aligned_rows
     from antiresonance.solvers.waveform import pack_term, waveform_values
 
     row = pack_term("fourier", 0.7, 0.3, (0.2, 0.5), (1.0, -0.4))[None]

@@ -5,10 +5,10 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-
 from builders import chain
-from antiresonance.analysis.floquet import FloquetControl, floquet
-from antiresonance.analysis.floquet_hill import HillControl, basis_study, choose_basis_size, hill_exponent
+
+from antiresonance.analysis.periodic.floquet import FloquetControl, floquet
+from antiresonance.analysis.periodic.hill import HillControl, basis_study, choose_basis_size, hill_exponent
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.io.model_file import load_model
 
@@ -71,8 +71,7 @@ def test_reduced_bases_against_the_full_state():
 
 def test_turbine_full_state_exponent():
     """examples/turbine.toml (488 states) at 310 rad/s, Ω_ex = 942.23 rad/s, ε = 0.8, mode 3 (the critical):
-    σ = 53.853 1/s (55.165 on the rotor before issue 13), which the full-state Magnus monodromy matrix (exponential midpoint rule, 64 sub-intervals)
-    reproduces to 0.05 % (docs/harmonic_balance.md); the default 8-mode Ritz basis is 0.48 % above it."""
+    σ = 53.853 1/s by Hill's method; the default 8-mode Ritz basis must be within 1 % of it."""
     spec = load_model("examples/turbine.toml")
     system = spec.model.system(310.0)
     law = replace(spec.excitation, eps=0.8)

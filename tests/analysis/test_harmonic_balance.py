@@ -7,13 +7,13 @@ from dataclasses import replace
 import numpy as np
 import pytest
 import scipy.sparse.linalg as spla
-
 from builders import make_rotor
-from antiresonance.analysis.harmonic_balance import HarmonicControl, harmonic_balance, time_maximum
-from antiresonance.analysis.periodic_system import periodic_system
-from antiresonance.analysis.response import steady_state, unbalance_response
-from antiresonance.analysis.runup import RunUp, run_up
-from antiresonance.analysis.transfer_matrix import unbalance_response as line_response
+
+from antiresonance.analysis.linear.response import steady_state, unbalance_response
+from antiresonance.analysis.linear.transfer_matrix import unbalance_response as line_response
+from antiresonance.analysis.periodic.harmonic_balance import HarmonicControl, harmonic_balance, time_maximum
+from antiresonance.analysis.periodic.system import periodic_system
+from antiresonance.analysis.transient.runup import RunUp, run_up
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.bearings.periodic import PeriodicCoefficients
 from antiresonance.io.model_file import load_model
@@ -128,7 +128,7 @@ def test_slow_runup_peak_matches(jeffcott, eps):
 def test_time_maximum_against_dense_sampling():
     """Random harmonics (H = 5, decaying like a converged series): the sampled and refined maximum
     give the maximum of |y|, |z| and r within 1e-4 of 8192 samples (12 samples per harmonic and the parabola)."""
-    from antiresonance.analysis.harmonic_balance import major_axis
+    from antiresonance.analysis.periodic.harmonic_balance import major_axis
 
     rng = np.random.default_rng(7)
     orders = np.arange(-5, 6)

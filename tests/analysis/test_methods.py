@@ -3,16 +3,23 @@
 import numpy as np
 import pytest
 import scipy.linalg
+from builders import make_rotor, two_dof
 
-from antiresonance.analysis.methods import (ASSEMBLED, METHODS, find_critical_speeds, merged, methods_of,
-                                            model_run_up, steady_response)
-from antiresonance.analysis.response import unbalance_response
-from antiresonance.analysis.runup import RunUp, run_up
-from antiresonance.analysis.transfer_matrix import unbalance_response as line_response
-from antiresonance.analysis.ttmm import ttmm_run_up
+from antiresonance.analysis.linear.response import unbalance_response
+from antiresonance.analysis.linear.transfer_matrix import unbalance_response as line_response
+from antiresonance.analysis.methods import (
+    ASSEMBLED,
+    METHODS,
+    find_critical_speeds,
+    merged,
+    methods_of,
+    model_run_up,
+    steady_response,
+)
+from antiresonance.analysis.transient.runup import RunUp, run_up
+from antiresonance.analysis.transient.ttmm import ttmm_run_up
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.models.shaft_line import ShaftLine
-from builders import make_rotor, two_dof
 
 
 def test_table_picks_by_type(jeffcott):
@@ -57,7 +64,7 @@ def test_critical_speeds_with_constant_bearings():
 def test_speed_dependent_tables_keep_their_span():
     """With tables that span speeds, the response is swept over their span as before (the first critical
     of the TM/TTMM cross-check rotor stays where the tests of analysis/test_design.py put it)."""
-    from antiresonance.analysis.transfer_matrix import line_critical_speeds
+    from antiresonance.analysis.linear.transfer_matrix import line_critical_speeds
 
     line = make_rotor()
     assert find_critical_speeds(line, 1) == merged(line_critical_speeds(line, 1000.0))[:1]
@@ -70,7 +77,7 @@ def test_merged_joins_coincident_directions():
 
 def test_assembled_critical_speeds_of_a_fixed_system():
     """A RotorSystem's critical speeds are its damped natural frequencies (speed-independent: exact)."""
-    from antiresonance.analysis.modes import modes
+    from antiresonance.analysis.linear.modes import modes
 
     system = two_dof()
     found = find_critical_speeds(system, 5)

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from antiresonance.analysis.modes import critical_speeds, modes
 from conftest import isotropic_rotor
+
+from antiresonance.analysis.linear.modes import critical_speeds, modes
 
 
 def test_undamped_isotropic_matches_closed_form():

@@ -21,16 +21,16 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-
-from antiresonance.analysis.floquet import FloquetControl, floquet_growth
-from antiresonance.analysis.methods import model_run_up
-from antiresonance.analysis.runup import RunUp
-from antiresonance.analysis.stability import parametric_stability, stability_threshold
-from antiresonance.analysis.ttmm import ttmm_run_up
-from antiresonance.bearings.excitation import Excitation
-from antiresonance.io.model_file import load_model
 from builders import largest_real_part, onset, whirl_line
 from conftest import EXAMPLE
+
+from antiresonance.analysis.methods import model_run_up
+from antiresonance.analysis.periodic.floquet import FloquetControl, floquet_growth
+from antiresonance.analysis.periodic.range_stability import modulated_stability_threshold, parametric_stability
+from antiresonance.analysis.transient.runup import RunUp
+from antiresonance.analysis.transient.ttmm import ttmm_run_up
+from antiresonance.bearings.excitation import Excitation
+from antiresonance.io.model_file import load_model
 
 
 def at(spec, omega_ex: float, eps: float = 0.8) -> Excitation:
@@ -52,7 +52,7 @@ def test_principal_parametric_resonance_stops_the_run_and_agrees_with_floquet(pa
     assert growth["speed_end_rad_s"] < 100.0  # stopped early: the motion grows from the start
     assert len(result.floquet_checks) == 1 and result.floquet_checks[0]["max_real_per_s"] > 0
     # the stability analysis says the same, over any range
-    check = stability_threshold(paper_spec.model, np.linspace(0.0, 300.0, 7), excitation=excitation)
+    check = modulated_stability_threshold(paper_spec.model, np.linspace(0.0, 300.0, 7), excitation=excitation)
     assert check.verdict == "unstable" and not check.stable
     assert check.parametric.onset_speed == 0.0 and "UNSTABLE at every speed" in check.message()
 

@@ -7,16 +7,17 @@ import re
 
 import numpy as np
 import pytest
+from conftest import isotropic_rotor
 from scipy.integrate import solve_ivp
 
-from antiresonance.analysis.modes import modes
-from antiresonance.analysis.peaks import peak_of
-from antiresonance.analysis.response import steady_state, unbalance_response
-from antiresonance.analysis.runup import RunUp, StepControl, check_convergence, run_up
-from antiresonance.bearings.linear import LinearBearing
+from antiresonance.analysis.linear.modes import modes
+from antiresonance.analysis.linear.peaks import peak_of
+from antiresonance.analysis.linear.response import steady_state, unbalance_response
+from antiresonance.analysis.transient.runup import RunUp, check_convergence, run_up
 from antiresonance.bearings.excitation import Excitation
+from antiresonance.bearings.linear import LinearBearing
 from antiresonance.models.jeffcott import JeffcottRotor
-from conftest import isotropic_rotor
+from antiresonance.solvers.step_rule import StepControl
 
 
 def test_eps_zero_is_identical_to_constant_coefficients(paper_system):

@@ -6,15 +6,16 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from builders import largest_real_part, onset, whirl_line
 
-from antiresonance.analysis.modes import modes
-from antiresonance.analysis.rk4_stepper import AssembledRK4, rk4_stability_radius
-from antiresonance.analysis.runup import RunUp, StepControl, run_up
-from antiresonance.analysis.ttmm import ttmm_run_up
+from antiresonance.analysis.linear.modes import modes
+from antiresonance.analysis.transient.rk4_stepper import AssembledRK4, rk4_stability_radius
+from antiresonance.analysis.transient.runup import RunUp, run_up
+from antiresonance.analysis.transient.ttmm import ttmm_run_up
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.bearings.linear import LinearBearing
 from antiresonance.models.jeffcott import JeffcottRotor
-from builders import largest_real_part, onset, whirl_line
+from antiresonance.solvers.step_rule import StepControl
 
 
 @pytest.fixture(scope="module")

@@ -6,9 +6,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from antiresonance.analysis.campbell import campbell
-from antiresonance.analysis.runup import run_up
-from antiresonance.analysis.sidebands import sideband_crossings, sideband_peaks
+from antiresonance.analysis.linear.campbell import campbell
+from antiresonance.analysis.periodic.sidebands import sideband_crossings, sideband_peaks
+from antiresonance.analysis.transient.runup import run_up
 
 
 @pytest.fixture(scope="module")

@@ -5,7 +5,7 @@ import pytest
 from builders import ross_tutorial
 from scipy.optimize import brentq
 
-from antiresonance.analysis.stability import stability_threshold
+from antiresonance.analysis.linear.stability import stability_threshold
 
 
 def growth(line, speed):

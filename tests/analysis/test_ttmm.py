@@ -3,12 +3,13 @@ step halving, the nonlinear-force hook and instability detection."""
 
 import numpy as np
 import pytest
+from builders import make_rotor
 
-from antiresonance.analysis.runup import RunUp, StepControl, peak_changes, run_up
-from antiresonance.analysis.ttmm import newmark_reference, ttmm_run_up
+from antiresonance.analysis.transient.runup import RunUp, peak_changes, run_up
+from antiresonance.analysis.transient.ttmm import newmark_reference, ttmm_run_up
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.models.shaft_line import ShaftLine, StationBearing
-from builders import make_rotor
+from antiresonance.solvers.step_rule import StepControl
 
 RUNUP = RunUp(100.0, 500.0, 200.0)  # through the 1st critical pair (≈ 250 and 260 rad/s)
 

@@ -3,12 +3,13 @@ compiled sweep against a dense Newmark whose modulation and induced force enter 
 the table form of the (1 + ε sin) law against the law itself."""
 
 import numpy as np
+from builders import make_rotor
 
-from antiresonance.analysis.runup import RunUp, StepControl
-from antiresonance.analysis.ttmm import newmark_reference, ttmm_run_up
+from antiresonance.analysis.transient.runup import RunUp
+from antiresonance.analysis.transient.ttmm import newmark_reference, ttmm_run_up
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.bearings.periodic import PeriodicCoefficients
-from builders import make_rotor
+from antiresonance.solvers.step_rule import StepControl
 
 OMEGA_EX = 650.0
 

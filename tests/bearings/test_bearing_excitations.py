@@ -4,14 +4,15 @@ agree on it."""
 
 import numpy as np
 import pytest
+from builders import make_rotor
 
-from antiresonance.analysis.floquet import floquet
-from antiresonance.analysis.runup import RunUp, StepControl, run_up
-from antiresonance.analysis.ttmm import ttmm_run_up
+from antiresonance.analysis.periodic.floquet import floquet
+from antiresonance.analysis.transient.runup import RunUp, run_up
+from antiresonance.analysis.transient.ttmm import ttmm_run_up
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.bearings.periodic import BearingExcitations, PeriodicCoefficients
 from antiresonance.errors import InputError
-from builders import make_rotor
+from antiresonance.solvers.step_rule import StepControl
 
 LAW = Excitation(eps=0.4, omega_ex=700.0, eps_c=0.2, phase_c=0.3)
 RUNUP = RunUp(100.0, 500.0, 200.0)
@@ -86,7 +87,7 @@ def test_per_bearing_laws_scale_alike_to_a_depth_and_move_at_one_frequency():
     """A map's point of per-bearing laws (issue 11): ε scales every bearing's depths by one factor (the deepest
     to ε, each bearing's ε_C/ε_K kept), Ω_ex moves every bearing; a template of all-still bearings has nothing
     to scale."""
-    from antiresonance.analysis.maps import at_depth
+    from antiresonance.analysis.design.maps import at_depth
 
     laws = BearingExcitations((Excitation(0.3, 300.0, eps_c=0.15), Excitation(0.1, 300.0)))
     point = at_depth(laws, 0.15, 420.0)
@@ -104,7 +105,7 @@ def test_a_floquet_line_over_eps_of_per_bearing_laws_is_that_of_each_point(paper
     """The (Ω_ex, ε) map's continuation in ε on per-bearing laws (it raised a TypeError in
     ``dataclasses.replace``): the same law on every bearing gives the whole-rotor line, and unequal laws give
     at each ε the Floquet result of :func:`at_depth` there."""
-    from antiresonance.analysis.maps import at_depth, floquet_line
+    from antiresonance.analysis.design.maps import at_depth, floquet_line
 
     law = Excitation(0.4, 1338.24, eps_c=0.2)
     whole = floquet_line(paper_system, law, 1300.0, [0.2, 0.4])

@@ -5,10 +5,15 @@ import math
 import numpy as np
 import pytest
 
-from antiresonance.analysis.runup import RunUp, run_up
+from antiresonance.analysis.transient.runup import RunUp, run_up
 from antiresonance.bearings import geometry
 from antiresonance.bearings.coefficients import film_coefficients
-from antiresonance.bearings.equilibrium import bracketed_eccentricity, bearing_coefficients, coefficient_table, equilibrium
+from antiresonance.bearings.equilibrium import (
+    bearing_coefficients,
+    bracketed_eccentricity,
+    coefficient_table,
+    equilibrium,
+)
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.bearings.pad_motion import pad_motion
 from antiresonance.bearings.periodic import PeriodicCoefficients

@@ -5,6 +5,7 @@ import math
 
 import numpy as np
 import pytest
+from builders import make_rotor
 
 from antiresonance.bearings import frames, geometry
 from antiresonance.bearings.fluid_film import FluidFilmBearing
@@ -15,7 +16,6 @@ from antiresonance.bearings.short_bearing import short_bearing_coefficients, sho
 from antiresonance.bearings.speed_table import SpeedTable
 from antiresonance.errors import InputError
 from antiresonance.models.shaft_line import ShaftLine, StationBearing
-from builders import make_rotor
 
 K = np.array([[4.0e8, 1.5e8], [-2.0e8, 3.0e8]])
 C = np.array([[2.0e5, 1.0e4], [1.0e4, 3.0e5]])

@@ -11,11 +11,16 @@ import pytest
 
 from antiresonance.bearings import geometry
 from antiresonance.bearings.frames import journal_position, load_rotation
-from antiresonance.bearings.short_bearing import (attitude_angle, dimensionless_coefficients,
-                                                  eccentricity_for_sommerfeld, load_capacity,
-                                                  short_bearing_coefficients, short_bearing_table)
-from antiresonance.io.bearing_table import read_bearing_table, write_bearing_table
+from antiresonance.bearings.short_bearing import (
+    attitude_angle,
+    dimensionless_coefficients,
+    eccentricity_for_sommerfeld,
+    load_capacity,
+    short_bearing_coefficients,
+    short_bearing_table,
+)
 from antiresonance.errors import InputError
+from antiresonance.io.bearing_table import read_bearing_table, write_bearing_table
 
 
 def short_force(position):

@@ -9,8 +9,8 @@ from __future__ import annotations
 import collections
 
 import pytest
-
 from bad_inputs import CASES, expand, fixtures, outcome, run_in_process
+
 
 @pytest.fixture(scope="module")
 def paths(tmp_path_factory):

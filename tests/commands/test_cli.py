@@ -9,7 +9,6 @@ import sys
 import numpy as np
 import pytest
 import xarray as xr
-
 from conftest import EXAMPLE
 
 DOFS = {"disc_y", "disc_z", "disc_r", "journal_y", "journal_z", "journal_r"}

@@ -10,9 +10,9 @@ from dataclasses import replace
 import numpy as np
 import pytest
 import xarray as xr
-
 from conftest import EXAMPLE
-from antiresonance.analysis.harmonic_balance import harmonic_balance
+
+from antiresonance.analysis.periodic.harmonic_balance import harmonic_balance
 from antiresonance.io.model_file import load_model
 
 

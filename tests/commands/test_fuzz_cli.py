@@ -14,10 +14,9 @@ import tempfile
 import tomllib
 from pathlib import Path
 
+from bad_inputs import B, J, run_in_process, toml_text
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-
-from bad_inputs import B, J, run_in_process, toml_text
 
 FUZZ = settings(max_examples=100, derandomize=True, deadline=None, database=None,
                 suppress_health_check=list(HealthCheck))

@@ -11,7 +11,6 @@ import shutil
 import subprocess
 
 import pytest
-
 from conftest import EXAMPLE
 
 from antiresonance.cli import main

@@ -3,11 +3,11 @@
 from __future__ import annotations
 
 import pytest
+from conftest import EXAMPLE
 
 from antiresonance.errors import InputError
 from antiresonance.io.model_file import apply_overrides, build, load_model, read_toml
 from antiresonance.units import speed
-from conftest import EXAMPLE
 
 BASE = read_toml(EXAMPLE)
 
@@ -85,7 +85,7 @@ def test_rotor_outputs_choose_the_recorded_stations(tmp_path):
     envelope and the steady response have those stations only; an unknown name is refused naming the key."""
     from pathlib import Path
 
-    from antiresonance.analysis.transfer_matrix import unbalance_response
+    from antiresonance.analysis.linear.transfer_matrix import unbalance_response
     from antiresonance.errors import InputError
 
     turbine = Path(__file__).resolve().parents[2] / "examples" / "turbine.toml"

@@ -5,13 +5,13 @@ import math
 import warnings
 
 import pytest
+from conftest import EXAMPLE, ROOT
 
 from antiresonance.errors import InputError
 from antiresonance.io.bearing_file import load_bearing_file
 from antiresonance.io.model_file import load_model
 from antiresonance.io.schema import ImplausibleValue
 from antiresonance.units import quantity, speed
-from conftest import EXAMPLE, ROOT
 
 TURBINE = ROOT / "examples" / "turbine.toml"
 TABLE2_1 = ROOT / "examples" / "bearing_table2_1.toml"

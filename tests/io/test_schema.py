@@ -11,13 +11,13 @@ from pathlib import Path
 
 import jsonschema  # the test extra
 import pytest
+from conftest import ROOT
 
 from antiresonance.errors import InputError
 from antiresonance.io.bearing_file import parse_bearing
 from antiresonance.io.json_schema import COMMAND, LAYOUTS, json_schema, markdown
 from antiresonance.io.model_file import build
 from antiresonance.io.schema import Key, interval
-from conftest import ROOT
 
 SHIPPED = sorted([*ROOT.glob("examples/*.toml"), *(ROOT / "src" / "antiresonance" / "data").glob("*.toml")])
 EXAMPLES = {"jeffcott": ROOT / "examples" / "jeffcott.toml", "shaft_line": ROOT / "examples" / "turbine.toml",

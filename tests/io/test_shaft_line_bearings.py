@@ -7,6 +7,7 @@ import tomllib
 
 import numpy as np
 import pytest
+from conftest import ROOT
 
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.bearings.fluid_film import FluidFilmBearing
@@ -19,7 +20,6 @@ from antiresonance.io.bearing_cache import cache_dir
 from antiresonance.io.bearing_file import load_bearing_file
 from antiresonance.io.bearing_table import write_bearing_table
 from antiresonance.io.model_file import build, load_model
-from conftest import ROOT
 
 K = [[5e7, 1e7], [-1e7, 3e7]]
 C = [[2e4, 1e3], [1e3, 3e4]]

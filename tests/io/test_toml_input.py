@@ -1,11 +1,11 @@
 """--set KEY=VALUE: dotted keys as before, [n] indices into arrays of tables, one-line errors for bad paths."""
 
 import pytest
+from conftest import ROOT
 
 from antiresonance.errors import InputError
 from antiresonance.io.model_file import load_model
 from antiresonance.io.toml_input import apply_overrides, parse_override, read_toml
-from conftest import ROOT
 
 TURBINE = ROOT / "examples" / "turbine.toml"
 DATA = read_toml(TURBINE)

@@ -12,11 +12,11 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pytest
+from conftest import EXAMPLE, ROOT
 
 from antiresonance.bearings.linear import LinearBearing
 from antiresonance.io.model_file import load_model
 from antiresonance.models.canonical import canonical, canonical_json, digest
-from conftest import EXAMPLE, ROOT
 
 # the canonical digest of examples/jeffcott.toml's model: every sweep store of it is keyed by this value, so a
 # change here (a new rule of the form) refuses every stored map; bump sweep.store.KEY_FORMAT and read the old form

@@ -4,9 +4,9 @@ import math
 
 import numpy as np
 import pytest
+from builders import make_rotor, two_dof
 
 from antiresonance.models.protocol import RotorModel
-from builders import make_rotor, two_dof
 
 
 def models(jeffcott_rotor):

@@ -4,15 +4,15 @@ import math
 
 import numpy as np
 import pytest
+from builders import RHO, E, bearing, make_rotor
 
-from builders import E, RHO, bearing, make_rotor
-from antiresonance.analysis import transfer_matrix as tm
-from antiresonance.analysis.modes import modes
-from antiresonance.analysis.response import unbalance_response as assembled_response
+from antiresonance.analysis.linear import transfer_matrix as tm
+from antiresonance.analysis.linear.modes import modes
+from antiresonance.analysis.linear.response import unbalance_response as assembled_response
 from antiresonance.errors import InputError
 from antiresonance.io.model_file import build
-from antiresonance.models.shaft_line import (AddedMass, Segment, ShaftLine, StationBearing,
-                                              discretise)
+from antiresonance.models.shaft_line import AddedMass, Segment, ShaftLine, StationBearing, discretise
+
 
 def assembled_in_region(line, speed, omega_max):
     lam = modes(line.system(speed)).eigenvalues

@@ -12,12 +12,12 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
+from builders import make_rotor
 
-from antiresonance.analysis import transfer_matrix as tm
-from antiresonance.analysis.modes import modes
+from antiresonance.analysis.linear import transfer_matrix as tm
+from antiresonance.analysis.linear.modes import modes
 from antiresonance.io.model_file import build
 from antiresonance.models.shaft_line import Segment, ShaftLine, StationBearing, discretise
-from builders import make_rotor
 
 E, RHO, NU = 2.1e11, 7850.0, 0.3
 PIN = 1e16  # N/m: the pinned supports' springs (their compliance shifts the 1st mode by ~1e-7)

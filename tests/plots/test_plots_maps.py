@@ -7,8 +7,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from antiresonance.analysis.maps import FLOQUET_MAP, DesignMap  # noqa: E402
-from antiresonance.plots.maps import damping_vs_omega_ex, heatmap, stability_chart  # noqa: E402
+from antiresonance.analysis.design.maps import FLOQUET_MAP, DesignMap
+from antiresonance.plots.maps import damping_vs_omega_ex, heatmap, stability_chart
 
 
 def test_map_figures_use_the_given_axes():

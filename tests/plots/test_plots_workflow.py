@@ -8,11 +8,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from builders import ross_tutorial  # noqa: E402
 
-from antiresonance.analysis.campbell import campbell  # noqa: E402
-from antiresonance.analysis.stability import stability_threshold  # noqa: E402
-from antiresonance.plots.campbell import campbell_figure, stability_figure  # noqa: E402
-from antiresonance.plots.runup import waterfall  # noqa: E402
-from antiresonance.units import RPM  # noqa: E402
+from antiresonance.analysis.linear.campbell import campbell
+from antiresonance.analysis.linear.stability import stability_threshold
+from antiresonance.plots.campbell import campbell_figure, stability_figure
+from antiresonance.plots.runup import waterfall
+from antiresonance.units import RPM
 
 
 def test_campbell_and_stability_use_the_given_axes_and_unit():

@@ -4,7 +4,7 @@ Ritz basis against it, which coefficients carry the gain, and the reduction agai
 import numpy as np
 import pytest
 
-from antiresonance.analysis.floquet import floquet
+from antiresonance.analysis.periodic.floquet import floquet
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.reproduce.mechanism import EPS, study
 

@@ -6,7 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from antiresonance.analysis.transfer_matrix import unbalance_response
+from antiresonance.analysis.linear.transfer_matrix import unbalance_response
 from antiresonance.io.model_file import load_model
 from antiresonance.reproduce.turbine_variants import oscillatory_modes
 

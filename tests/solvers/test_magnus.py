@@ -6,7 +6,7 @@ from dataclasses import replace
 import numpy as np
 import pytest
 
-from antiresonance.analysis.floquet import first_order_terms, monodromy
+from antiresonance.analysis.periodic.floquet import first_order_terms, monodromy
 from antiresonance.io.model_file import load_model
 from antiresonance.solvers.magnus import magnus_monodromy
 

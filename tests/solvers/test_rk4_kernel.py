@@ -7,7 +7,7 @@ import math
 import numpy as np
 import pytest
 
-from antiresonance.analysis.rk4_stepper import assembled_operands
+from antiresonance.analysis.transient.rk4_stepper import assembled_operands
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.solvers import rk4
 from antiresonance.solvers.envelope import REVOLUTIONS, new_recorder

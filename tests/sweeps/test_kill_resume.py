@@ -108,13 +108,13 @@ def test_kill_at_random_moments_and_resume(tmp_path):
     assert figures["lost"] == figures["recomputed"] == figures["unreadable"] == 0, figures
     with xr.open_dataset(tmp_path / "map.nc") as data:  # the resumed map equals one computed in one go
         resumed = data["decay_rate"].values
-    from antiresonance.analysis.maps import DesignProblem, floquet_map
+    from antiresonance.analysis.design.maps import DesignProblem, floquet_map
     from antiresonance.io.model_file import load_model
 
     spec = load_model(ROOT / "examples" / "jeffcott.toml")
     omega_ex, eps = np.linspace(1000, 1600, GRID[0]), np.linspace(0.2, 0.8, GRID[1])
     system = spec.model.system()
-    from antiresonance.analysis.modes import critical_speeds
+    from antiresonance.analysis.linear.modes import critical_speeds
 
     speed = float(critical_speeds(spec.model.system(float(critical_speeds(system)[0])))[0])
     direct = floquet_map(DesignProblem(spec.model.system(speed), spec.excitation), omega_ex, eps)

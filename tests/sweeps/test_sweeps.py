@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from antiresonance.analysis.maps import FLOQUET_MAP, RUNUP_MAP, DesignProblem, floquet_map
-from antiresonance.analysis.runup import RunUp
+from antiresonance.analysis.design.maps import FLOQUET_MAP, RUNUP_MAP, DesignProblem, floquet_map
+from antiresonance.analysis.transient.runup import RunUp
 from antiresonance.errors import InputError
 from antiresonance.io.model_file import load_model
 from antiresonance.sweeps.cluster import dask_client

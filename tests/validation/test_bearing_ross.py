@@ -14,8 +14,8 @@ import numpy as np
 import pytest
 
 from antiresonance.bearings import geometry
-from antiresonance.bearings.frames import from_ross
 from antiresonance.bearings.equilibrium import bearing_coefficients
+from antiresonance.bearings.frames import from_ross
 from antiresonance.bearings.reynolds import FilmModel, Grid
 
 ROSS_K = np.array([[301476793.94650954, 370441061.6686934], [-584790590.3049927, 220587592.04455566]])

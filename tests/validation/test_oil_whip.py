@@ -17,11 +17,11 @@ import sys
 
 import numpy as np
 import pytest
-
-from antiresonance.analysis.modes import modes
-from antiresonance.analysis.stability import stability_threshold
-from antiresonance.io.model_file import load_model
 from conftest import ROOT
+
+from antiresonance.analysis.linear.modes import modes
+from antiresonance.analysis.linear.stability import stability_threshold
+from antiresonance.io.model_file import load_model
 
 ROTOR = ROOT / "examples" / "ross_tutorial_fluid_film.toml"
 

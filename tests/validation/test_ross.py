@@ -11,7 +11,7 @@ to 0.8% (mode 5) lower; shear is checked on a stubby rotor in test_shear_ross.py
 import numpy as np
 import pytest
 
-from antiresonance.analysis.modes import modes
+from antiresonance.analysis.linear.modes import modes
 from antiresonance.models.shaft_line import AddedMass, Segment, ShaftLine, StationBearing, discretise
 
 # ROSS 2.3.0, benchmarks/ross_crosscheck.py (16 elements, shear_effects=False), run 2026-12-13: Rotor.run_modal wd

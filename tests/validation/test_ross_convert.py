@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from antiresonance.analysis.modes import modes
+from antiresonance.analysis.linear.modes import modes
 from antiresonance.io.model_file import build
 from antiresonance.io.ross_file import read_ross_file, shaft_line_data
 

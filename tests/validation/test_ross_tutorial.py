@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from builders import ross_tutorial
 
-from antiresonance.analysis.eigen import damped_modes
+from antiresonance.analysis.linear.eigen import damped_modes
 
 ROSS = {
     0.0: ([82.70944, 86.72001, 254.9713, 274.87291, 679.44268, 716.96124, 1036.58479],

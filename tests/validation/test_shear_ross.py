@@ -15,7 +15,7 @@ from functools import lru_cache
 import numpy as np
 import pytest
 
-from antiresonance.analysis.modes import modes
+from antiresonance.analysis.linear.modes import modes
 from antiresonance.models.shaft_line import AddedMass, Segment, ShaftLine, StationBearing, discretise
 
 NU = 2.1e11 / (2 * 8.1e10) - 1

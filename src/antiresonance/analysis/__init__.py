@@ -1,24 +1,20 @@
-"""What we ask of a model.
+"""What we ask of a model, in rooms by their mathematics (docs/architecture.md).
 
-======================  =====================================================================================
-``methods``             the one table that picks a model type's run-up, steady response and critical speeds
-``modes``               state-space eigenvalues, damping ratios, mode shapes, anti-resonance candidates
-``response``            analytic steady-state unbalance response vs speed (orbit ellipses)
-``runup``               transient run-up at constant angular acceleration with modulated bearings (entry points)
-``stepper``             what a run-up is (RunUp, StepControl), the one step rule, the contract of a stepper
-``transient``           the one run-up driver: guards, envelope, verdict (growing whirl, numerical), RunUpResult
-``rk4_stepper``         stepper: RK4 on the assembled matrices of a RotorSystem
-``ttmm``                stepper: Newmark steps swept over a shaft line's stations (TTMM)
-``transfer_matrix``     transfer matrices of a shaft line: roots, Campbell diagram, steady response
-``peaks``               peak picking near critical speeds, shared by response and run-up
-``floquet``             Floquet exponents of the modulated system at a fixed speed (full or reduced basis)
-``averaging``           first-order averaging estimate of the modulated decay rates
-``periodic_system``     Fourier coefficients of the time-periodic system and its Hill block matrix
-``harmonic_balance``    steady unbalance response with the excitation on: sidebands, time-domain maximum
-``floquet_hill``        full-state Floquet exponents by Hill's method; reduced bases checked against them
-``maps``                the design problem, the Floquet and run-up map kinds, and the (Ω_ex, ε) map
-``rules``               the rule frequencies (ω_j ∓ ω_i)/n, 2ω_k/n and the instability bands of a map
-``design``              the anti-resonance scan and the recommended point inside the actuator's limits
-``design_constraints``  target mode, stability over the speed range, sideband flags, design fields
-======================  =====================================================================================
+==============  =============================================================================================
+``linear``      time-invariant: modes, Campbell, stability, steady response, transfer matrices, API 684, peaks
+``periodic``    time-periodic at a fixed speed: Floquet (monodromy, Hill), harmonic balance, averaging,
+                sidebands, Floquet stability over a speed range
+``transient``   time integration: the run-up driver, its steppers (RK4, TTMM), convergence
+``methods``     the one table that picks a model type's run-up, steady response and critical speeds
+``design``      (Ω_ex, ε) maps, the rule frequencies, the recommended design point and its checks
+==============  =============================================================================================
+
+Imports run one way: ``linear`` ← ``periodic`` ← ``transient`` ← ``methods`` ← ``design`` (a room imports only
+from those to its left; ``tests/test_architecture.py`` checks it).  The flat modules of 0.1
+(``antiresonance.analysis.floquet`` …) still import for one release, with a ``DeprecationWarning`` naming their
+new home (:mod:`antiresonance.analysis.moved`).
 """
+
+from .moved import install
+
+install()

@@ -3,14 +3,14 @@ r"""The one place where a model's type picks its methods.
 =================  ==========================================  ============================================
 model type         run-up, steady response                     critical speeds
 =================  ==========================================  ============================================
-``ShaftLine``      TTMM (:func:`~antiresonance.analysis.ttmm.  peaks of the steady unbalance response, the
+``ShaftLine``      TTMM (:func:`~antiresonance.analysis.transient.ttmm.  peaks of the steady unbalance response, the
                    ttmm_run_up`) and transfer matrices          bearings at each speed
                    (:func:`~antiresonance.analysis.
                    transfer_matrix.unbalance_response`): the
                    bearing coefficients follow the speed
-any other model    RK4 (:func:`~antiresonance.analysis.runup.  the fixed point :math:`\omega_k(\Omega) =
+any other model    RK4 (:func:`~antiresonance.analysis.transient.runup.  the fixed point :math:`\omega_k(\Omega) =
 (Jeffcott rotor,   run_up`) and the analytic response          \Omega` of the damped natural frequencies of
-RotorSystem)       (:func:`~antiresonance.analysis.response.   ``system(Ω)``, two passes from rest (exact
+RotorSystem)       (:func:`~antiresonance.analysis.linear.response.   ``system(Ω)``, two passes from rest (exact
                    unbalance_response`) on ``model.system()``  when the matrices do not depend on speed)
 =================  ==========================================  ============================================
 
@@ -28,13 +28,15 @@ from typing import Callable
 import numpy as np
 
 from ..models.shaft_line import ShaftLine
-from .modes import critical_speeds
-from .response import ResponseResult, unbalance_response
-from .response import station_response as assembled_amplitudes
-from .runup import RunUpResult, StepControl, run_up
-from .transfer_matrix import line_critical_speeds, unbalance_response as line_response
-from .transfer_matrix import station_response as line_amplitudes
-from .ttmm import ttmm_run_up
+from ..solvers.step_rule import StepControl
+from .linear.modes import critical_speeds
+from .linear.response import ResponseResult, unbalance_response
+from .linear.response import station_response as assembled_amplitudes
+from .linear.transfer_matrix import line_critical_speeds
+from .linear.transfer_matrix import station_response as line_amplitudes
+from .linear.transfer_matrix import unbalance_response as line_response
+from .transient.runup import RunUpResult, run_up
+from .transient.ttmm import ttmm_run_up
 
 MERGE = 5e-3  # response peaks closer than this (relative) are one critical speed (y and z of a round rotor)
 RESOLUTION = 2.5e-3  # speed step of a critical-speed sweep beyond the bearing tables, relative to the lowest mode
@@ -75,7 +77,7 @@ def assembled_station_response(model, speeds) -> np.ndarray:
 
 def assembled_critical_speeds(model, count: int) -> list[tuple[str, float]]:
     """The lowest ``count`` fixed points :math:`\\omega_k(\\Omega) = \\Omega` (merged damped natural frequencies
-    of ``model.system(Ω)``, :func:`~antiresonance.analysis.modes.critical_speeds`), each by two passes from
+    of ``model.system(Ω)``, :func:`~antiresonance.analysis.linear.modes.critical_speeds`), each by two passes from
     rest: exact for speed-independent matrices, first-order for slowly varying ones."""
     at_rest = critical_speeds(model.system(0.0))
     rows = []

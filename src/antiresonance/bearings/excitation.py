@@ -189,3 +189,10 @@ class Excitation:
         matrices, each with its :meth:`kernel_terms` row."""
         wave_k, wave_c = self.kernel_terms()
         return system.bearing_stiffness[None], wave_k, system.bearing_damping[None], wave_c
+
+
+def excitation_attrs(excitation) -> dict:
+    """The modulation law as the attributes every result writes (``eps``, ``eps_c``, ``omega_ex_rad_s``,
+    ``phase_c_rad``, ``waveform``)."""
+    return {"eps": excitation.eps, "eps_c": excitation.eps_damping, "omega_ex_rad_s": excitation.omega_ex,
+            "phase_c_rad": excitation.phase_c, "waveform": excitation.waveform}

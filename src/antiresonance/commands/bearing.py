@@ -41,9 +41,9 @@ def _sibling(path: str, suffix: str, extension: str) -> str:
 
 
 def run(args) -> int:
+    from ..bearings.reynolds import FilmNotConverged
     from ..errors import InputError
     from ..io.bearing_file import load_bearing_file
-    from ..bearings.reynolds import FilmNotConverged
     from ..io.results import check_output
     from .guards import film_cells
 
@@ -69,12 +69,12 @@ def _run(args, spec) -> int:
     import numpy as np
 
     from ..bearings.equilibrium import bearing_coefficients, speed_results
-    from ..bearings.speed_table import SpeedTable
-    from ..io.bearing_table import write_bearing_table
     from ..bearings.pad_motion import pad_motion, pad_motion_dataset
     from ..bearings.reynolds import FilmModel
+    from ..bearings.speed_table import SpeedTable
     from ..errors import InputError
     from ..io.bearing_file import parse_speed_option
+    from ..io.bearing_table import write_bearing_table
     from ..io.results import dumps, with_provenance, write_figure, write_netcdf
     from ..units import speed as to_speed
 

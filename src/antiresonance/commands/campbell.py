@@ -44,7 +44,7 @@ def critical_table(rows, unit) -> str:
 
 
 def run(args) -> int:
-    from ..analysis.campbell import campbell
+    from ..analysis.linear.campbell import campbell
     from ..errors import InputError
     from .common import emit, load
     from .speed_options import speed_grid, unit

@@ -50,7 +50,6 @@ def number(low: float | None = None, high: float | None = None, *, low_open: boo
 def load(args):
     """The model file of ``args``, after checking that its outputs (``--out``, ``--figure``) can be written."""
     from ..io.model_file import load_model
-
     from .guards import model_size
 
     check_outputs(args)

@@ -23,11 +23,9 @@ def run(args) -> int:
     import tomli_w
 
     from ..io.model_file import build
-    from ..io.results import dumps, write_text
+    from ..io.results import check_output, dumps, write_text
     from ..io.ross_file import read_ross_file, shaft_line_data
     from ..units import speed
-
-    from ..io.results import check_output
 
     check_output(args.out, "--out")
     end = None if args.speed_end is None else speed(args.speed_end, "--speed-end")

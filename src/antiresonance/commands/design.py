@@ -8,7 +8,7 @@ from .options import add_point_options
 
 
 def check_lines(design: dict) -> list[str]:
-    """Words for the whole-range checks of :func:`~antiresonance.analysis.design_constraints.verify_design`."""
+    """Words for the whole-range checks of :func:`~antiresonance.analysis.design.constraints.verify_design`."""
     unstable = ", ".join(f"{s:.0f}" for s in design["unstable_speeds_rad_s"])
     lines = [f"  Floquet-stable at all {len(design['stability_checks'])} checked speeds: "
              f"{design['stable_all_speeds']}" + ("" if design["stable_all_speeds"] else f" (unstable at {unstable})"),
@@ -71,20 +71,18 @@ def run(args) -> int:
 
     import numpy as np
 
-    from ..analysis.design import Constraints, WholeRange, anti_resonance, recommend
-    from ..analysis.design_constraints import CRITICAL_WINDOW, flat_objective, runup_agreement, target_mode
-    from ..analysis.floquet_hill import choose_basis_size
-    from ..analysis.maps import at_depth
-    from ..analysis.rules import rule_frequencies
+    from ..analysis.design.constraints import CRITICAL_WINDOW, flat_objective, runup_agreement, target_mode
+    from ..analysis.design.maps import at_depth
+    from ..analysis.design.recommendation import Constraints, WholeRange, anti_resonance, recommend
+    from ..analysis.design.rules import rule_frequencies
+    from ..analysis.periodic.hill import choose_basis_size
     from ..errors import InputError
     from ..units import speed
-    from .common import emit, load, progress_bar, stderr
+    from .common import emit, load, output_dof, progress_bar, stderr
     from .floquet import truncation_line
-    from .options import design_problem
-
-    from .common import output_dof
     from .guards import floquet_steps, grid_points, runup_steps
     from .map import operating_max as operating_max_option
+    from .options import design_problem
 
     spec = load(args)
     parts = args.omega_ex_range.split(":")
@@ -213,8 +211,8 @@ def _stability_figure(args, spec, design, grid, omega_ex_range, operating_max, p
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from ..analysis.design_constraints import stability_map
-    from ..analysis.maps import at_depth
+    from ..analysis.design.maps import at_depth
+    from ..analysis.periodic.range_stability import stability_map
     from ..io.results import write_figure, write_netcdf
     from ..plots.maps import stability_over_speed
     from .common import progress_bar

@@ -39,11 +39,10 @@ def exponent_table(result) -> str:
 
 
 def run(args) -> int:
-    from ..analysis.floquet import floquet, floquet_convergence
-    from .options import design_problem
-
+    from ..analysis.periodic.floquet import floquet, floquet_convergence
     from ..errors import InputError
     from .guards import floquet_steps
+    from .options import design_problem
 
     spec = load(args)
     if not spec.excitation.omega_ex > 0:

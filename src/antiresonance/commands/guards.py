@@ -81,7 +81,7 @@ def runup_steps(args, runup, control, excitation, n_dof: int | None = None) -> f
 
 def floquet_steps(args, system, excitation, control) -> None:
     """RK4 steps per excitation period of the full-state monodromy (an upper bound of a reduced basis')."""
-    from ..analysis.floquet import steps_per_period
+    from ..analysis.periodic.floquet import steps_per_period
 
     if excitation.omega_ex > 0:
         steps = steps_per_period(system, excitation, control)

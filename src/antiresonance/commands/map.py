@@ -5,7 +5,7 @@ from __future__ import annotations
 from .common import add_model_arguments, number
 from .options import add_point_options
 
-KINDS = ("floquet", "runup")  # the map kinds of antiresonance.analysis.maps.MAP_KINDS (kept light for --help)
+KINDS = ("floquet", "runup")  # the map kinds of antiresonance.analysis.design.maps.MAP_KINDS (kept light for --help)
 
 
 def register(subparsers) -> None:
@@ -60,8 +60,8 @@ def operating_max(text: str | None, key: str = "--operating-max") -> float | Non
 def run(args) -> int:
     import xarray as xr
 
-    from ..analysis.maps import MAP_KINDS, at_depth
-    from ..analysis.rules import instability_bands, rule_frequencies
+    from ..analysis.design.maps import MAP_KINDS, at_depth
+    from ..analysis.design.rules import instability_bands, rule_frequencies
     from ..errors import InputError
     from ..io.results import dumps, with_provenance
     from ..sweeps.maps import run_map

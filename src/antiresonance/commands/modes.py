@@ -13,7 +13,7 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    from ..analysis.modes import modes
+    from ..analysis.linear.modes import modes
 
     spec = load(args)
     result = modes(spec.model.system())

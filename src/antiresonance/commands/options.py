@@ -2,7 +2,7 @@
 
 ``--speed`` (rad/s, a unit, or ``criticalK``), ``--modes`` (reduced basis size), ``--mode`` (target mode) and
 ``--basis`` (modal or Ritz), with the functions that turn them into SI values and a
-:class:`~antiresonance.analysis.maps.DesignProblem`.
+:class:`~antiresonance.analysis.design.maps.DesignProblem`.
 """
 
 from __future__ import annotations
@@ -31,7 +31,7 @@ def add_point_options(parser, speed_default: str | None = None, speed_help: str 
 
 def floquet_control(args):
     """The :class:`FloquetControl` of ``--basis``."""
-    from ..analysis.floquet import FloquetControl
+    from ..analysis.periodic.floquet import FloquetControl
     from ..errors import InputError
 
     try:
@@ -90,7 +90,7 @@ def resolve_mode(text: str | None, system, omega: float) -> int | None:
     nearest ``omega`` (the mode that is critical there)."""
     import numpy as np
 
-    from ..analysis.modes import modes
+    from ..analysis.linear.modes import modes
     from ..errors import InputError
 
     if text is None:
@@ -104,9 +104,9 @@ def resolve_mode(text: str | None, system, omega: float) -> int | None:
 
 
 def design_problem(args, spec, floquet: bool = True, operating_max: float | None = None, announce=None):
-    """The :class:`~antiresonance.analysis.maps.DesignProblem` of the options and the model file: the model at
+    """The :class:`~antiresonance.analysis.design.maps.DesignProblem` of the options and the model file: the model at
     ``--speed``; with ``floquet`` its reduced basis (``--modes``) and target mode (``--mode``) too."""
-    from ..analysis.maps import DesignProblem
+    from ..analysis.design.maps import DesignProblem
 
     omega = resolve_speed(args.speed, spec.model, announce)
     n_modes = mode = None

@@ -26,7 +26,7 @@ def register(subparsers) -> None:
 
 
 def _modes_rows(result, count: int = 10):
-    from ..analysis.modes import OSCILLATORY
+    from ..analysis.linear.modes import OSCILLATORY
 
     lam = result.eigenvalues
     picks = [k for k in range(lam.size) if lam[k].imag > OSCILLATORY * abs(lam[k])][:count]
@@ -41,9 +41,9 @@ def run(args) -> int:
     import matplotlib.pyplot as plt
     import numpy as np
 
-    from ..analysis.floquet import floquet
-    from ..analysis.modes import modes
+    from ..analysis.linear.modes import modes
     from ..analysis.methods import model_run_up
+    from ..analysis.periodic.floquet import floquet
     from ..errors import InputError
     from ..io.results import with_provenance, write_json, write_netcdf, write_text
     from ..plots import report_page as html

@@ -5,7 +5,7 @@ active (ε > 0, Ω_ex > 0) also the harmonic-balance response of the time-period
 from __future__ import annotations
 
 from .common import add_model_arguments, emit, load, peak_table
-from .speed_options import add_operating_argument, parse_grid  # noqa: F401  (parse_grid: used by map)
+from .speed_options import add_operating_argument, parse_grid
 
 
 def register(subparsers) -> None:
@@ -21,8 +21,8 @@ def register(subparsers) -> None:
 
 def evaluator(spec):
     """speeds (rad/s) → dof → amplitude (m): the model's steady response at any speeds, by its own method."""
+    from ..analysis.linear.response import dof_curves, station_amplitudes
     from ..analysis.methods import station_response
-    from ..analysis.response import dof_curves, station_amplitudes
 
     names = tuple(s.name for s in spec.model.stations)
     return lambda at: dof_curves(names, station_amplitudes(station_response(spec.model, at))[0])
@@ -33,16 +33,16 @@ def assess(spec, speeds, operating):
     known) and the stability over the range (with the Floquet verdict when the bearings are modulated)."""
     import numpy as np
 
-    from ..analysis.api684 import assessment
-    from ..analysis.campbell import campbell
+    from ..analysis.linear.api684 import assessment
+    from ..analysis.linear.campbell import campbell
     from ..analysis.methods import steady_response
-    from ..analysis.stability import stability_threshold
+    from ..analysis.periodic.range_stability import modulated_stability_threshold
 
     grid = np.linspace(speeds[0], speeds[-1], 40)
     diagram = campbell(spec.model, grid, 8)
     result = steady_response(spec.model, speeds)
     api = assessment(result, evaluator(spec), operating) if operating else []
-    stability = stability_threshold(spec.model, grid, 8, operating, spec.excitation)
+    stability = modulated_stability_threshold(spec.model, grid, 8, operating, spec.excitation)
     return result, diagram, api, stability
 
 
@@ -81,7 +81,7 @@ def run(args) -> int:
     if spec.excitation.active:  # the time-periodic system: harmonic balance with its sidebands
         import xarray as xr
 
-        from ..analysis.harmonic_balance import harmonic_balance
+        from ..analysis.periodic.harmonic_balance import harmonic_balance
 
         balance = harmonic_balance(spec.model, spec.excitation, speeds)
         summary["harmonic_balance"] = balance.to_dict()

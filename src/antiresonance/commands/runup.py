@@ -1,7 +1,7 @@
 """``antiresonance runup MODEL``: transient run-up with time-periodic bearing coefficients.
 
 With the bearings modulated, a run whose orbit stayed within its limits is also checked by the stability
-analysis's Floquet check over the run's speed range (:func:`~antiresonance.analysis.stability.
+analysis's Floquet check over the run's speed range (:func:`~antiresonance.analysis.linear.stability.
 parametric_stability`, as ``stability`` and ``response`` do): a run-up can pass a narrow parametric
 instability band too fast for its orbit to grow, but a machine held at those speeds would not, so the verdict
 is then ``unstable`` (exit 1) and says so (JSON key ``parametric``)."""
@@ -26,8 +26,7 @@ def register(subparsers) -> None:
 
 def run(args) -> int:
     from ..analysis.methods import model_run_up
-    from ..analysis.runup import peak_changes
-
+    from ..analysis.transient.runup import peak_changes
     from .guards import runup_steps
 
     spec = load(args)
@@ -58,7 +57,7 @@ def run(args) -> int:
 def _parametric_verdict(spec, summary: dict) -> tuple[bool, str]:
     """(stable, message) of a modulated run whose orbit stayed bounded, from the Floquet check over its range
     (module docstring); ``summary`` gets the check and, when it fails, the verdict."""
-    from ..analysis.stability import parametric_stability
+    from ..analysis.periodic.range_stability import parametric_stability
 
     check = parametric_stability(spec.model, spec.excitation, spec.runup.speed_start, spec.runup.speed_end)
     summary["parametric"] = check.to_dict()

@@ -18,7 +18,7 @@ def register(subparsers) -> None:
 
 
 def run(args) -> int:
-    from ..analysis.stability import stability_threshold
+    from ..analysis.periodic.range_stability import modulated_stability_threshold
     from ..errors import InputError
     from .common import emit, load
     from .speed_options import operating_range, speed_grid, unit
@@ -26,8 +26,8 @@ def run(args) -> int:
     if args.modes < 1 or args.modes > 200:
         raise InputError("--modes", args.modes, "must be an integer in [1, 200]")
     spec = load(args)
-    result = stability_threshold(spec.model, speed_grid(args, spec), args.modes, operating_range(args, spec),
-                                 spec.excitation)
+    result = modulated_stability_threshold(spec.model, speed_grid(args, spec), args.modes,
+                                           operating_range(args, spec), spec.excitation)
     if args.figure:
         write_stability_figure(result, args.figure, unit(args),
                                f"stability: {spec.source['model'].get('name', '')} ({args.model})")

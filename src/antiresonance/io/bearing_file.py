@@ -52,6 +52,7 @@ from ..units import speed as to_speed
 from .schema import ImplausibleValue, Key, check_section, check_sections, interval, section, tables, under
 from .toml_input import apply_overrides, read_toml
 
+
 @dataclass(frozen=True)
 class GeometryKind:
     """How the keys of a ``[bearing]`` section become the arguments of a geometry builder.

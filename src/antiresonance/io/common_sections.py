@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import math
 
-from ..analysis.runup import RunUp, StepControl
+from ..analysis.transient.runup import RunUp
 from ..bearings.excitation import WAVEFORMS, Excitation
 from ..errors import InputError
+from ..solvers.step_rule import StepControl
 from .model_spec import ModelSpec
 from .schema import Key, check_section, section, under
 

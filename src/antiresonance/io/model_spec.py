@@ -6,7 +6,6 @@ from dataclasses import dataclass, field
 from typing import Any
 
 
-
 @dataclass(frozen=True, eq=False)
 class ModelSpec:
     """A validated model file: the model object (a :class:`~antiresonance.models.protocol.RotorModel`) plus the

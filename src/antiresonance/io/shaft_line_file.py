@@ -51,14 +51,14 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from ..errors import InputError
 from ..bearings.periodic import BearingExcitations
+from ..errors import InputError
 from ..models.materials import MATERIALS, Material
 from ..models.shaft_line import AddedMass, Segment, ShaftLine, StationBearing, Unbalance, discretise
 from . import common_sections as common
 from .model_spec import ModelSpec
-from .shaft_line_bearings import BEARING, station_bearings
 from .schema import Key, check_section, check_sections, section, tables, under
+from .shaft_line_bearings import BEARING, station_bearings
 
 POISSON = "(-1, 0.5)"
 ROTOR = {

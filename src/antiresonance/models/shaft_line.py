@@ -163,7 +163,7 @@ class AddedMass:
 
         .. math::
 
-            m = 
+            m =
 horac{\pi}{4}(D^2 - d^2)\,w, \qquad I_p = rac{m}{8}(D^2 + d^2), \qquad
             I_d = m\Bigl(rac{D^2 + d^2}{16} + rac{w^2}{12}\Bigr)."""
         _positive("outer_diameter", outer_diameter, "m")

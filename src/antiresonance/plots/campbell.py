@@ -1,11 +1,11 @@
-"""Campbell diagram and stability figures from :mod:`antiresonance.analysis.campbell` and
-:mod:`antiresonance.analysis.stability`: frequency lines coloured by log decrement, whirl marked, harmonic lines."""
+"""Campbell diagram and stability figures from :mod:`antiresonance.analysis.linear.campbell` and
+:mod:`antiresonance.analysis.linear.stability`: frequency lines coloured by log decrement, whirl marked, harmonic lines."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from ..analysis.campbell import WEAK_MATCH
+from ..analysis.linear.campbell import WEAK_MATCH
 from .axes import axes_or_new
 
 WHIRL_MARKERS = {"forward": ">", "backward": "<", "mixed": "o"}
@@ -67,7 +67,7 @@ def campbell_figure(result, *, ax=None, unit: tuple[str, float] = ("rad/s", 1.0)
 
 def stability_figure(result, *, ax=None, unit: tuple[str, float] = ("rad/s", 1.0), title: str = ""):
     """Least log decrement against speed, with the 0.1 acceptance line, the operating range and the onset."""
-    from ..analysis.stability import REQUIRED_LOG_DEC
+    from ..analysis.linear.stability import REQUIRED_LOG_DEC
 
     ax = axes_or_new(ax)
     name, factor = unit

@@ -34,7 +34,7 @@ def _rule_marks(ax, rules, omega0, kinds=("difference", "sum", "principal"), ord
 
 
 def heatmap(design_map, field: str, *, ax=None, omega0: float | None = None, rules=None, title: str = ""):
-    """One field of a :class:`~antiresonance.analysis.maps.DesignMap` over (Ω_ex, ε), with rule lines."""
+    """One field of a :class:`~antiresonance.analysis.design.maps.DesignMap` over (Ω_ex, ε), with rule lines."""
     ax = axes_or_new(ax)
     units, meaning = design_map.kind.fields[field]
     scale, label = SCALES.get(units, (1.0, units))
@@ -85,7 +85,7 @@ def damping_vs_omega_ex(omega_ex, curves: dict, *, ax=None, omega0: float | None
 
 def stability_over_speed(stability, *, ax=None, omega0: float | None = None, point: tuple | None = None,
                          operating_max: float | None = None, title: str = ""):
-    """A :class:`~antiresonance.analysis.design_constraints.StabilityMap`: the largest Floquet exponent real
+    """A :class:`~antiresonance.analysis.periodic.range_stability.StabilityMap`: the largest Floquet exponent real
     part over (speed, Ω_ex) at one ε, unstable (> 0) red, stable blue, the boundary drawn; ``point`` (Ω_ex,
     design speed) rad/s the recommended Ω_ex as a line over every speed with the design speed marked;
     ``operating_max`` the top of the operating range (rad/s) as a vertical line."""

@@ -42,12 +42,12 @@ def mode_shape(positions, y_hat, z_hat, kappa, *, ax=None, title: str = "", xlab
 
 
 def mode_shapes_figure(result, positions=None, count: int = 6, caption: str = ""):
-    """Up to ``count`` oscillatory modes of a :class:`~antiresonance.analysis.modes.ModesResult`, one panel each;
+    """Up to ``count`` oscillatory modes of a :class:`~antiresonance.analysis.linear.modes.ModesResult`, one panel each;
     stations at ``positions`` (m) or, without them, evenly spaced and named."""
     import matplotlib.pyplot as plt
     from matplotlib.lines import Line2D
 
-    from ..analysis.modes import OSCILLATORY
+    from ..analysis.linear.modes import OSCILLATORY
 
     lam = result.eigenvalues
     picks = [k for k in np.argsort(lam.imag) if lam[k].imag > OSCILLATORY * abs(lam[k])][:count]

@@ -15,10 +15,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.modes import modes
-from ..analysis.peaks import peak_of
-from ..analysis.response import unbalance_response
-from ..analysis.runup import peak_changes, run_up
+from ..analysis.linear.modes import modes
+from ..analysis.linear.peaks import peak_of
+from ..analysis.linear.response import unbalance_response
+from ..analysis.transient.runup import peak_changes, run_up
 from ..io.model_file import load_model
 from ..io.results import with_provenance, write_figure, write_json, write_netcdf, write_text
 from .comparison import comparison_markdown, comparison_row

@@ -13,10 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.design import anti_resonance
-from ..analysis.floquet import floquet
-from ..analysis.maps import DesignProblem, floquet_map
-from ..analysis.modes import critical_speeds
+from ..analysis.design.maps import DesignProblem, floquet_map
+from ..analysis.design.recommendation import anti_resonance
+from ..analysis.linear.modes import critical_speeds
+from ..analysis.periodic.floquet import floquet
 from ..io.results import with_provenance, write_figure, write_netcdf
 from .comparison import comparison_row
 

@@ -3,7 +3,7 @@ r"""Where the added damping of the anti-resonance comes from (issue 13 item 3): 
 For one system at the speed of the critical being reduced, with the paper's modulation (ε = 0.8, sine, on K
 and C alike, at the study's Ω_ex), the decay rate σ = −Re ρ of the target mode's Floquet exponent:
 
-1. **Bases.**  Full state by Hill's method (:func:`~antiresonance.analysis.floquet_hill.hill_exponent`, no
+1. **Bases.**  Full state by Hill's method (:func:`~antiresonance.analysis.periodic.hill.hill_exponent`, no
    truncation, no time step) against the reduced monodromy matrix on the lowest n complex modes (``modal``)
    and on n undamped modes plus the static shapes at the bearings (``ritz``).  A gain that a basis of the
    lowest complex modes does not show is not a modal interaction among those modes.
@@ -27,8 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.floquet import FloquetControl, floquet, mode_labels
-from ..analysis.floquet_hill import hill_exponent
+from ..analysis.periodic.floquet import FloquetControl, floquet, mode_labels
+from ..analysis.periodic.hill import hill_exponent
 from ..bearings.excitation import Excitation
 from ..io.model_file import load_model
 from ..io.results import write_figure, write_json, write_text

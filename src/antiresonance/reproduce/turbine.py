@@ -19,10 +19,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.peaks import peak_in, peak_of
-from ..analysis.runup import peak_changes
-from ..analysis.transfer_matrix import campbell, unbalance_response
-from ..analysis.ttmm import ttmm_run_up
+from ..analysis.linear.peaks import peak_in, peak_of
+from ..analysis.linear.transfer_matrix import campbell, unbalance_response
+from ..analysis.transient.runup import peak_changes
+from ..analysis.transient.ttmm import ttmm_run_up
 from ..io.model_file import load_model
 from ..io.results import with_provenance, write_figure, write_json, write_netcdf, write_text
 from . import turbine_pad_motion as pad_motion

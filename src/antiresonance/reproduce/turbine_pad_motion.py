@@ -9,7 +9,7 @@ The TTMM run-up takes that Fourier table (:class:`~antiresonance.bearings.period
 every coefficient with its own harmonics, the variation scaled with the film's K_yy(Ω), C_yy(Ω) away from
 Ω0), without and with the induced force, beside the paper's idealised law (1 + ε sin Ω_ex t) on K and C.
 
-Sidebands.  :mod:`antiresonance.analysis.sidebands` on the tracked Campbell lines: every speed of the run-up
+Sidebands.  :mod:`antiresonance.analysis.periodic.sidebands` on the tracked Campbell lines: every speed of the run-up
 where Ω ± Ω_ex meets a natural frequency, with the modulated run-up's mid-span orbit there beside the
 unmodulated one's.
 """
@@ -22,10 +22,10 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import brentq
 
-from ..analysis.campbell import campbell
-from ..analysis.peaks import peak_of
-from ..analysis.sidebands import sideband_crossings, sideband_peaks
-from ..analysis.ttmm import ttmm_run_up
+from ..analysis.linear.campbell import campbell
+from ..analysis.linear.peaks import peak_of
+from ..analysis.periodic.sidebands import sideband_crossings, sideband_peaks
+from ..analysis.transient.ttmm import ttmm_run_up
 from ..bearings.equilibrium import bearing_coefficients
 from ..bearings.pad_motion import pad_motion
 from ..bearings.periodic import PeriodicCoefficients

@@ -21,11 +21,11 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.modes import modes
-from ..analysis.peaks import peak_in, peak_of
-from ..analysis.stability import stability_threshold
-from ..analysis.transfer_matrix import unbalance_response
-from ..analysis.ttmm import ttmm_run_up
+from ..analysis.linear.modes import modes
+from ..analysis.linear.peaks import peak_in, peak_of
+from ..analysis.linear.stability import stability_threshold
+from ..analysis.linear.transfer_matrix import unbalance_response
+from ..analysis.transient.ttmm import ttmm_run_up
 from ..io.model_file import load_model
 from ..io.results import write_json, write_text
 

@@ -17,7 +17,7 @@ and a known load,
           + \bigl(C_{b,k} + \Omega_{n+1}G_k\bigr)\bigl(\tfrac{2}{h}q_k + \dot q_k\bigr),
 
 so that every step is a static problem of the massless-beam chain with point springs, solved by the Riccati
-transfer-matrix sweep of :mod:`antiresonance.analysis.transfer_matrix` (forward: :math:`W_k = S_k + Z_k +
+transfer-matrix sweep of :mod:`antiresonance.analysis.linear.transfer_matrix` (forward: :math:`W_k = S_k + Z_k +
 K_{aa}`, :math:`S_{k+1} = K_{bb} - K_{ba}W_k^{-1}K_{ab}`; backward: :math:`u_k = -W_k^{-1}(K_{ab}u_{k+1} +
 e_k - r_k)`): 4×4 work per station, so the cost per step grows linearly with the number of stations.
 
@@ -49,7 +49,7 @@ from .waveform import evaluate
 
 class TransferOperands(NamedTuple):
     """What :func:`ttmm_chunk` integrates (all scaled alike, see
-    :class:`antiresonance.analysis.transfer_matrix.Chain`): ``blocks`` (N-1, 8, 8) segment stiffness; ``mass``,
+    :class:`antiresonance.analysis.linear.transfer_matrix.Chain`): ``blocks`` (N-1, 8, 8) segment stiffness; ``mass``,
     ``gyro`` (N, 4, 4) station blocks; ``bearing_of`` (N,) int, bearing index of each station or -1;
     ``table_speeds`` (ns,) rad/s and ``table`` (nb, ns, 8) [kyy, kyz, kzy, kzz, cyy, cyz, czy, czz]; ``waves``
     packed waveform rows, ``wave_row`` (nb, 8) and ``wave_scale`` (nb, 8, 2) int: coefficient c of bearing b at

@@ -1,6 +1,6 @@
 r"""(Ω_ex, ε) maps as independent Dask tasks, stored incrementally and resumable.
 
-What a point is, and which tasks compute it, is the map kind's (:mod:`antiresonance.analysis.maps`):
+What a point is, and which tasks compute it, is the map kind's (:mod:`antiresonance.analysis.design.maps`):
 ``FLOQUET_MAP`` runs one task per Ω_ex (every ε by one continuation), milliseconds per point; ``RUNUP_MAP`` one
 task per (Ω_ex, ε) point, a full run-up of the problem's model by its own integrator.
 
@@ -21,8 +21,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..analysis.maps import DesignMap, DesignProblem, MapKind
-from ..analysis.runup import excitation_attrs
+from ..analysis.design.maps import DesignMap, DesignProblem, MapKind
+from ..bearings.excitation import excitation_attrs
 from ..errors import Interrupted, require
 from ..models.canonical import canonical, digest
 from .cluster import dask_client
@@ -40,7 +40,7 @@ def run_map(kind: MapKind, problem: DesignProblem, omega_ex_values, eps_values, 
     by this call.
 
     ``path`` is the NetCDF store; an existing store with the same settings (the kind's
-    :meth:`~antiresonance.analysis.maps.MapKind.settings`, the model's canonical form
+    :meth:`~antiresonance.analysis.design.maps.MapKind.settings`, the model's canonical form
     (:mod:`antiresonance.models.canonical`; its digest is the store's ``model_digest``), the grids and the
     matrices of the model at the problem's speed) is resumed, as is a store of an older key format whose
     records match (:mod:`antiresonance.sweeps.store`).  ``client``: a ``distributed.Client`` to use;

@@ -97,18 +97,19 @@ def _recorded_differences(existing, attrs: dict) -> list[str]:
     stored, now = {}, {}
     for name in existing.attrs:
         if name.startswith(RECORDED):
-            _flatten(_comparable(existing.attrs[name]), name, stored)
+            _flatten(_parsed(existing.attrs[name]), name, stored)
             if name in attrs:
-                _flatten(_comparable(attrs[name]), name, now)
+                _flatten(_parsed(attrs[name]), name, now)
     return _differences(stored, now, limit=None)
 
 
-def _comparable(value):
-    if isinstance(value, str) and value[:1] in "{[":  # JSON written into an attribute (the model file)
+def _parsed(value):
+    """The canonical form of a setting as a store writes it (JSON text; a string that is no JSON as itself)."""
+    if isinstance(value, str):
         try:
             return canonical(json.loads(value))
         except ValueError:
-            pass
+            return value
     return canonical(value)
 
 
@@ -121,8 +122,8 @@ def _differences(stored: dict, current: dict, limit: int | None = 3):
     """``name: stored …, now …`` of every setting that differs: joined (the first ``limit``) or, for
     ``limit=None``, the list of rows."""
     rows = []
-    for name in sorted(set(stored) | set(current)):
-        if stored.get(name) != current.get(name):
+    for name in sorted(set(stored) | set(current)):  # as canonical forms: last-bit differences do not count
+        if _parsed(stored.get(name)) != _parsed(current.get(name)):
             rows.append(f"{name}: stored {stored.get(name, '(none)')}, now {current.get(name, '(none)')}")
     return rows if limit is None else _listed(rows, limit)
 

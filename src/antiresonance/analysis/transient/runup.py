@@ -2,9 +2,9 @@ r"""Transient run-up at constant angular acceleration through the critical speed
 
 :math:`\Omega(t) = \Omega_s + \dot\Omega t`, unbalance angle :math:`\varphi = \int\Omega\,dt`, bearing coefficients
 modulated as in :mod:`antiresonance.bearings.excitation`.  What a run-up is and how its step is chosen:
-:mod:`antiresonance.analysis.stepper`; the driver that every run-up goes through (envelope, guards, verdict,
-result): :mod:`antiresonance.analysis.transient`; the steppers: RK4 on an assembled system
-(:mod:`antiresonance.analysis.rk4_stepper`) and TTMM on a shaft line (:mod:`antiresonance.analysis.ttmm`).
+:mod:`antiresonance.analysis.transient.stepper`; the driver that every run-up goes through (envelope, guards, verdict,
+result): :mod:`antiresonance.analysis.transient.driver`; the steppers: RK4 on an assembled system
+(:mod:`antiresonance.analysis.transient.rk4_stepper`) and TTMM on a shaft line (:mod:`antiresonance.analysis.transient.ttmm`).
 
 The output is the envelope: per revolution, the maximum of |y|, |z| and the orbit radius r of every station.
 A run whose amplitude passes 1000 times the largest steady-state (unmodulated) amplitude over its speed range,
@@ -14,11 +14,12 @@ reported with the speeds, growth rate and frequency of the growing motion.
 
 from __future__ import annotations
 
-from ..bearings.excitation import Excitation
-from ..models.system import RotorSystem
+from ...bearings.excitation import Excitation, excitation_attrs
+from ...models.system import RotorSystem
+from ...solvers.step_rule import StepControl
+from .driver import GROWTH_LIMIT, RunUpResult, integrate
 from .rk4_stepper import AssembledRK4
-from .stepper import RunUp, StepControl
-from .transient import GROWTH_LIMIT, RunUpResult, excitation_attrs, integrate
+from .stepper import RunUp
 
 __all__ = ["GROWTH_LIMIT", "RunUp", "RunUpResult", "StepControl", "check_convergence", "excitation_attrs",
            "first_critical_peak", "peak_changes", "run_up"]
@@ -28,7 +29,7 @@ def run_up(system: RotorSystem, excitation: Excitation, runup: RunUp, control: S
            history_interval: float | None = None, initial_state=None, progress=None,
            chunks: int = 100) -> RunUpResult:
     """Integrate a run-up of the assembled ``system`` by RK4 and return its envelope, peaks and verdict
-    (:func:`antiresonance.analysis.transient.integrate` with :class:`AssembledRK4`).
+    (:func:`antiresonance.analysis.transient.driver.integrate` with :class:`AssembledRK4`).
 
     Parameters
     ----------

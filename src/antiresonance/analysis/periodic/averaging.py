@@ -9,7 +9,7 @@ Write the free motion in the complex modal coordinates of the unmodulated system
     P(\theta) = \sum_j g_j(\theta)A_j = \sum_h P_h e^{ih\theta}, \qquad \theta = \Omega_{ex}t,
 
 with :math:`P_h = \sum_j c_{j,h} A_j` and :math:`c_{j,h}` the Fourier coefficients of the waveform terms
-:math:`g_j` (:func:`antiresonance.analysis.floquet.first_order_terms`: :math:`g_K A_K + g_C A_C` for a
+:math:`g_j` (:func:`antiresonance.analysis.periodic.floquet.first_order_terms`: :math:`g_K A_K + g_C A_C` for a
 :class:`~antiresonance.bearings.excitation.Excitation`, one term per harmonic for a coefficient table).  Near a resonance a group G of modes satisfies
 :math:`\mathrm{Im}\,\lambda_k - n_k\Omega_{ex} \approx \omega_*` for integers :math:`n_k`.  Substituting
 :math:`z_k = e^{in_k\Omega_{ex}t}u_k` and keeping, to first order in ε, only the slowly varying terms
@@ -49,9 +49,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..bearings.excitation import Excitation
-from ..models.system import RotorSystem
-from ..solvers.waveform import waveform_values
+from ...bearings.excitation import Excitation
+from ...models.system import RotorSystem
+from ...solvers.waveform import waveform_values
 from .floquet import first_order_terms
 
 FOURIER_SAMPLES = 256
@@ -75,7 +75,7 @@ class ModalForm:
 
 def modal_form(system: RotorSystem, excitation) -> ModalForm:
     """:class:`ModalForm` of ``system`` under ``excitation`` (module docstring); any law with
-    ``kernel_matrices`` (:func:`~antiresonance.analysis.floquet.first_order_terms`)."""
+    ``kernel_matrices`` (:func:`~antiresonance.analysis.periodic.floquet.first_order_terms`)."""
     a0, terms, waves = first_order_terms(system, excitation)
     values, vectors = np.linalg.eig(a0)
     inverse = np.linalg.inv(vectors)

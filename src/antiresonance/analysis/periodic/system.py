@@ -24,8 +24,8 @@ system (Hill 1886; e.g. Nayfeh & Mook, *Nonlinear Oscillations*, 1979, §5.3)
 
 block-banded with half-bandwidth :math:`\min(H_w, 2H)` blocks, each block as sparse as M, C and K.  With
 :math:`s = i\Omega` and :math:`f_0 = u\Omega^2` it is the harmonic-balance (steady unbalance) response of
-:mod:`antiresonance.analysis.harmonic_balance`; with f = 0 its eigenvalues s are the Floquet exponents
-(:mod:`antiresonance.analysis.floquet_hill`).
+:mod:`antiresonance.analysis.periodic.harmonic_balance`; with f = 0 its eigenvalues s are the Floquet exponents
+(:mod:`antiresonance.analysis.periodic.hill`).
 """
 
 from __future__ import annotations
@@ -35,8 +35,8 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from ..models.system import RotorSystem
-from ..solvers.waveform import fourier_coefficients
+from ...models.system import RotorSystem
+from ...solvers.waveform import fourier_coefficients
 
 
 @dataclass(frozen=True, eq=False)

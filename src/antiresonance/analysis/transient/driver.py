@@ -1,4 +1,4 @@
-r"""The one run-up driver: :func:`integrate` runs any :class:`~antiresonance.analysis.stepper.Stepper`.
+r"""The one run-up driver: :func:`integrate` runs any :class:`~antiresonance.analysis.transient.stepper.Stepper`.
 
 It owns what every run-up shares: the step count (the stepper's step rounded to whole steps over the
 run-up), the amplitude guard, the envelope, history and ring of recent samples
@@ -18,7 +18,7 @@ The verdict.  A run stops and is reported as not stable
   frequency long before it reaches the 1000× guard.  With modulated bearings the unmodulated steady response
   is no reference (a run-up through the combination resonances Ω ± Ω_ex = ω_k grows well above it and is
   stable), so such a growth is only a suspicion: the largest Floquet exponent at that speed
-  (:func:`~antiresonance.analysis.floquet.growth_rate`, the stability analysis's own check) decides.  A
+  (:func:`~antiresonance.analysis.periodic.floquet.growth_rate`, the stability analysis's own check) decides.  A
   positive one stops the run as a parametric instability; a negative one lets it go on, and a suspicion
   within ``CONFIRM_SPACING`` (2 %) of a speed already checked takes that check's answer.  On a model whose
   matrices do not depend on speed one check, made before the run, holds for the whole run: when it is stable
@@ -39,11 +39,21 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from ..solvers.envelope import (REVOLUTIONS, STATUS, STATUS_NOT_FINITE, STATUS_OK, STOP_STATION, flush, new_recorder,
-                                ring_samples)
-from ..units import to_rpm
-from .peaks import peaks_near
-from .stepper import RunUp, StepControl, Steady, Stepper, forcing_frequencies
+from ...bearings.excitation import excitation_attrs
+from ...solvers.envelope import (
+    REVOLUTIONS,
+    STATUS,
+    STATUS_NOT_FINITE,
+    STATUS_OK,
+    STOP_STATION,
+    flush,
+    new_recorder,
+    ring_samples,
+)
+from ...solvers.step_rule import StepControl
+from ...units import to_rpm
+from ..linear.peaks import peaks_near
+from .stepper import RunUp, Steady, Stepper, forcing_frequencies
 
 GROWTH_LIMIT = 1e3  # amplitude / largest steady amplitude at which a run is stopped
 WHIRL_RATIO = 10.0  # envelope / steady amplitude at that speed above which a growing motion is unstable
@@ -54,11 +64,6 @@ CHECK_REVOLUTIONS = 200  # at most this many revolutions between two checks for 
 RING_SAMPLES_PER_PERIOD = 8  # samples of the ring per period of the fastest forcing
 CONFIRM_SPACING = 0.02  # a suspicion within this fraction of a checked speed takes that Floquet check's answer
 VERDICTS = ("stable", "unstable", "amplitude limit", "numerical")
-
-
-def excitation_attrs(excitation) -> dict:
-    return {"eps": excitation.eps, "eps_c": excitation.eps_damping, "omega_ex_rad_s": excitation.omega_ex,
-            "phase_c_rad": excitation.phase_c, "waveform": excitation.waveform}
 
 
 def envelope_curves(station_names, envelope: np.ndarray) -> dict[str, np.ndarray]:

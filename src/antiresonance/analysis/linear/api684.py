@@ -1,6 +1,6 @@
 r"""API 684 unbalance-response assessment: amplification factors and separation margins of the critical speeds.
 
-For each refined peak of the steady unbalance response (:mod:`antiresonance.analysis.steady_peaks`) at the
+For each refined peak of the steady unbalance response (:mod:`antiresonance.analysis.linear.peaks`) at the
 orbit's major semi-axis of each output station (``<station>_r``, the largest reading a probe of any orientation
 would give):
 

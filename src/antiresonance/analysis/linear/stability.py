@@ -1,6 +1,6 @@
 r"""Stability over speed: least logarithmic decrement, onset speed of instability, whirl frequency ratio.
 
-At each speed the lowest oscillatory modes of the assembled system (:func:`antiresonance.analysis.eigen.damped_modes`)
+At each speed the lowest oscillatory modes of the assembled system (:func:`antiresonance.analysis.linear.eigen.damped_modes`)
 give the least log decrement :math:`\delta_{min}(\Omega) = \min_m -2\pi\,\mathrm{Re}\,\lambda_m/\mathrm{Im}\,\lambda_m`.
 The system is unstable where :math:`\delta_{min} < -\delta_0`, :math:`\delta_0 = 2\pi\cdot10^{-9}` (the stiff
 local modes of a long shaft line are undamped to rounding, :math:`|\mathrm{Re}\,\lambda| \sim 10^{-10}|\lambda|`,
@@ -15,14 +15,8 @@ code has no aerodynamic cross-coupling estimate (the Q_A of Level I) — the ver
 system as modelled: ``pass`` (δ_min ≥ 0.1), ``marginal`` (0 ≤ δ_min < 0.1: a Level II analysis is needed),
 ``unstable`` (δ_min < 0).
 
-With the bearings modulated (an active excitation) the frozen eigenvalues are no verdict: the system is
-time-periodic.  :func:`stability_threshold` then also checks the largest real part of its Floquet exponents
-(:func:`~antiresonance.analysis.floquet.floquet_growth`) at the speeds the design checks use
-(:func:`~antiresonance.analysis.design_constraints.stability_speeds`: a uniform grid of
-:data:`PARAMETRIC_GRID` speeds and every combination-resonance speed :math:`n\Omega_{ex} = \omega_j \pm
-\omega_k`), locates the first unstable one by bisection between it and the stable check below it to
-:data:`PARAMETRIC_TOLERANCE`, and the verdict is ``unstable`` when any checked speed in the assessed range is
-(:class:`ParametricStability`).  The run-up's verdict calls the same function, so the two agree.
+With the bearings modulated the frozen eigenvalues are no verdict: the system is time-periodic, and
+:mod:`antiresonance.analysis.periodic.range_stability` adds its Floquet verdict (``parametric``).
 """
 
 from __future__ import annotations
@@ -33,53 +27,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from .eigen import damped_modes
-from .floquet import FloquetControl, floquet_basis, floquet_growth
 
 REQUIRED_LOG_DEC = 0.1
 DELTA_FLOOR = 2.0 * math.pi * 1e-9
 ONSET_TOLERANCE = 5e-4
-PARAMETRIC_GRID = 8  # uniform speeds of the Floquet check of a modulated system (plus its resonance speeds)
-PARAMETRIC_TOLERANCE = 5e-3  # relative width to which a parametric onset is bisected
-
-
-@dataclass(frozen=True, eq=False)
-class ParametricStability:
-    """The Floquet verdict of the modulated system (module docstring): ``checks``, the rows
-    ``{"speed_rad_s", "reason", "max_real_per_s", "frequency_rad_s", "stable"}`` ascending in speed, the
-    ``onset_speed`` (rad/s) of the first unstable band, None when every check is stable, and whether the
-    model's matrices depend on speed (if not, its one check holds at every speed)."""
-
-    checks: tuple
-    excitation: object
-    basis: str
-    onset_speed: float | None
-    speed_dependent: bool
-
-    def unstable_in(self, low: float, high: float) -> list[dict]:
-        return [row for row in self.checks if not row["stable"] and low <= row["speed_rad_s"] <= high]
-
-    @property
-    def stable(self) -> bool:
-        return all(row["stable"] for row in self.checks)
-
-    def message(self) -> str:
-        top = max(self.checks, key=lambda row: row["max_real_per_s"])
-        count = (f"{len(self.checks)} checked speeds" if self.speed_dependent else
-                 "one check, the matrices do not depend on speed")
-        where = f"ε = {self.excitation.eps:g}, Ω_ex = {self.excitation.omega_ex:.4g} rad/s, {count}, {self.basis}"
-        at = f" at {top['speed_rad_s']:.1f} rad/s" if self.speed_dependent else ""
-        largest = (f"largest exponent real part {top['max_real_per_s']:.3g} 1/s{at}, frequency "
-                   f"{abs(top['frequency_rad_s']):.1f} rad/s")
-        if self.stable:
-            return f"parametric (Floquet, {where}): stable, {largest}"
-        bad = [row["speed_rad_s"] for row in self.checks if not row["stable"]]
-        band = (f"from {self.onset_speed:.1f} rad/s (unstable at {len(bad)} of the checked speeds, "
-                f"{min(bad):.1f}–{max(bad):.1f} rad/s)" if self.speed_dependent else "at every speed")
-        return f"parametric (Floquet, {where}): UNSTABLE {band}; {largest}"
-
-    def to_dict(self) -> dict:
-        return {"stable": self.stable, "onset_speed_rad_s": self.onset_speed, "basis": self.basis,
-                "checks": list(self.checks), "message": self.message()}
 
 
 def bisect_onset(unstable, low: float, high: float, tolerance: float) -> tuple[float, float]:
@@ -94,23 +45,6 @@ def bisect_onset(unstable, low: float, high: float, tolerance: float) -> tuple[f
     return low, high
 
 
-def parametric_stability(model, excitation, low: float, high: float, n_modes: int = 8) -> ParametricStability:
-    """:class:`ParametricStability` of ``model`` under ``excitation`` over ``low``–``high`` rad/s."""
-    from .design_constraints import stability_speeds
-
-    basis, control = floquet_basis(model, n_modes), FloquetControl(basis="ritz")
-    checks = stability_speeds(model, excitation, low, high, PARAMETRIC_GRID, basis, "ritz", control)
-    onset = None
-    first = next((k for k, row in enumerate(checks) if not row["stable"]), None)
-    if first is not None:
-        onset = checks[first]["speed_rad_s"]
-        if first > 0 and model.speed_dependent:
-            onset = bisect_onset(lambda speed: floquet_growth(model, excitation, speed, basis, control)[0] >= 0,
-                                 checks[first - 1]["speed_rad_s"], onset, PARAMETRIC_TOLERANCE)[1]
-    words = "full state" if basis is None else f"{basis} Ritz modes"
-    return ParametricStability(tuple(checks), excitation, words, onset, model.speed_dependent)
-
-
 @dataclass(frozen=True, eq=False)
 class StabilityResult:
     """Least log dec per speed, its mode's damped frequency, the onset of instability and the Level I verdict."""
@@ -122,7 +56,7 @@ class StabilityResult:
     onset_frequency: float | None
     operating: tuple[float, float] | None
     parameters: dict
-    parametric: ParametricStability | None = None
+    parametric: object = None  # ParametricStability (periodic.range_stability) of a modulated system, or None
 
     @property
     def whirl_frequency_ratio(self) -> float | None:
@@ -196,10 +130,11 @@ def least_damped(model, speed: float, n_modes: int) -> tuple[float, float]:
     return float(modes.log_decs[k]), float(modes.frequencies[k])
 
 
-def stability_threshold(model, speeds, n_modes: int = 8, operating: tuple[float, float] | None = None,
-                        excitation=None) -> StabilityResult:
-    """Least log dec over ``speeds`` (rad/s, ascending) and the onset of instability; with an active
-    ``excitation`` also the Floquet verdict over the same range (module docstring)."""
+def stability_threshold(model, speeds, n_modes: int = 8,
+                        operating: tuple[float, float] | None = None) -> StabilityResult:
+    """Least log dec over ``speeds`` (rad/s, ascending) and the onset of instability (module docstring); with
+    modulated bearings :func:`antiresonance.analysis.periodic.range_stability.modulated_stability_threshold`
+    adds the Floquet verdict over the same range."""
     speeds = np.asarray(speeds, dtype=float)
     values = np.array([least_damped(model, float(s), n_modes) for s in speeds])
     delta, frequency = values[:, 0], values[:, 1]
@@ -215,7 +150,4 @@ def stability_threshold(model, speeds, n_modes: int = 8, operating: tuple[float,
         onset_frequency = least_damped(model, high, n_modes)[1]
     parameters = {key: value for key, value in model.system(float(speeds[0])).parameters.items()
                   if key != "speed_rad_s"}
-    parametric = None
-    if excitation is not None and excitation.active:
-        parametric = parametric_stability(model, excitation, float(speeds[0]), float(speeds[-1]), n_modes)
-    return StabilityResult(speeds, delta, frequency, onset, onset_frequency, operating, parameters, parametric)
+    return StabilityResult(speeds, delta, frequency, onset, onset_frequency, operating, parameters)

@@ -1,7 +1,7 @@
 r"""Full-state Floquet exponents by Hill's method: no modal truncation and no time step.
 
 A Floquet solution :math:`q = e^{\rho t}\sum_k q_k e^{ik\Omega_{ex}t}` of the periodic system
-(:mod:`antiresonance.analysis.periodic_system`) makes ρ an eigenvalue of the first-order Hill problem on
+(:mod:`antiresonance.analysis.periodic.system`) makes ρ an eigenvalue of the first-order Hill problem on
 :math:`x_k = [q_k, v_k]`, k = −H..H,
 
 .. math::
@@ -20,7 +20,7 @@ The exponents of the wanted modes are found by shift-invert Arnoldi on a sparse 
 the mode's eigenvalue at ε = 0 and, with ε raised in steps no larger than ``max_eps_step``, each step takes the
 eigenvalue nearest the previous exponent (at the starting H).  At the full depth H is then doubled from
 ``harmonics``, each solve shifted to the last exponent, until the exponent changes by less than ``tolerance`` (relative to its modulus); the history is reported.  The Floquet exponents of the monodromy
-matrix (:mod:`antiresonance.analysis.floquet`) are the same numbers modulo :math:`i\Omega_{ex}` (validated on the
+matrix (:mod:`antiresonance.analysis.periodic.floquet`) are the same numbers modulo :math:`i\Omega_{ex}` (validated on the
 Jeffcott rotor against the compiled RK4 monodromy matrix, tests/analysis/test_floquet_hill.py).
 """
 
@@ -33,9 +33,9 @@ import numpy as np
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
-from ..errors import require
+from ...errors import require
 from .floquet import FloquetControl, floquet, mode_labels, scaled
-from .periodic_system import PeriodicSystem, periodic_system
+from .system import PeriodicSystem, periodic_system
 
 
 @dataclass(frozen=True)
@@ -128,7 +128,7 @@ class HillExponent:
 
 
 def hill_exponent(system, excitation, mode: int, control: HillControl = HillControl()) -> HillExponent:
-    """Full-state Floquet exponent of ``mode`` (its number at ε = 0, as :func:`~antiresonance.analysis.floquet.
+    """Full-state Floquet exponent of ``mode`` (its number at ε = 0, as :func:`~antiresonance.analysis.periodic.floquet.
     mode_labels` counts them) by Hill's method, H doubled until converged (module docstring)."""
     values = np.linalg.eigvals(system.state_matrix())
     labels = mode_labels(values)

@@ -17,10 +17,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..models.system import RotorSystem
-from ..units import to_rpm
+from ...models.system import RotorSystem
+from ...units import to_rpm
 from .modes import critical_speeds, modes
-from .steady_peaks import refined_peaks
+from .peaks import refined_peaks
 
 
 @dataclass(frozen=True, eq=False)
@@ -99,7 +99,7 @@ def station_response(system: RotorSystem, speeds: np.ndarray) -> np.ndarray:
 
 def unbalance_response(system: RotorSystem, speeds: np.ndarray) -> ResponseResult:
     """Steady unbalance response at each speed (rad/s) of the unmodulated system; peaks refined on the analytic
-    response (:func:`antiresonance.analysis.steady_peaks.refined_peaks`) and labelled ``mode k``."""
+    response (:func:`antiresonance.analysis.linear.peaks.refined_peaks`) and labelled ``mode k``."""
     speeds = np.asarray(speeds, dtype=float)
     phasors = station_response(system, speeds)
     amplitude, minor = station_amplitudes(phasors)

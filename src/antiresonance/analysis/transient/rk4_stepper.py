@@ -1,12 +1,12 @@
 r"""The RK4 stepper: a run-up of an assembled :class:`~antiresonance.models.system.RotorSystem` by the compiled
-fixed-step kernel :func:`antiresonance.solvers.rk4.runup_chunk` (a :class:`~antiresonance.analysis.stepper.Stepper`).
+fixed-step kernel :func:`antiresonance.solvers.rk4.runup_chunk` (a :class:`~antiresonance.analysis.transient.stepper.Stepper`).
 
-Step: the rule of :mod:`antiresonance.analysis.stepper` with λ the eigenvalues of the system with its
+Step: the rule of :mod:`antiresonance.analysis.transient.stepper` with λ the eigenvalues of the system with its
 bearing coefficients at their extreme modulation (1 ± ε), overdamped ones included; RK4 is stable to κ ≈ 2.78
 on the negative real axis.  The defaults (N = 16, κ = 2) are the accuracy target: peak amplitudes within 1e-4
 relative of the converged value (measured on the paper's full Jeffcott run-up: ≤ 1.1e-5 at ε = 0 and
 ≤ 5.8e-5 at ε = 0.8, against a run at N = 160, κ = 0.25), which
-:func:`~antiresonance.analysis.runup.check_convergence` verifies for any model by rerunning at half the step.
+:func:`~antiresonance.analysis.transient.runup.check_convergence` verifies for any model by rerunning at half the step.
 The stiff (overdamped) modes only need stability: once transients have decayed the solution is as smooth as
 the forcing, so its local error is set by the forcing and modal frequencies, not by max|λ|.
 
@@ -25,14 +25,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import require
-from ..models.system import RotorSystem
-from ..solvers.rk4 import AssembledOperands, runup_chunk
-from ..solvers.sparse import sparse_rows
-from .modes import critical_speeds, modes
-from .response import unbalance_response
-from .floquet import growth_rate
-from .stepper import RunUp, StepControl, Steady, forcing_frequencies, step_rule
+from ...errors import require
+from ...models.system import RotorSystem
+from ...solvers.rk4 import AssembledOperands, runup_chunk
+from ...solvers.sparse import sparse_rows
+from ...solvers.step_rule import StepControl, step_rule
+from ..linear.modes import critical_speeds, modes
+from ..linear.response import unbalance_response
+from ..periodic.floquet import growth_rate
+from .stepper import RunUp, Steady, forcing_frequencies
 
 
 def assembled_operands(system: RotorSystem, excitation) -> AssembledOperands:

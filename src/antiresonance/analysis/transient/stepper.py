@@ -1,25 +1,15 @@
 r"""What a run-up is, how its step is chosen, and the contract of a run-up *stepper*.
 
 A run-up is the machine's speed :math:`\Omega(t) = \Omega_s + \dot\Omega t` (:class:`RunUp`), integrated with a
-fixed step (:class:`StepControl`).  One driver, :func:`antiresonance.analysis.transient.integrate`, owns the
+fixed step (:class:`StepControl`).  One driver, :func:`antiresonance.analysis.transient.driver.integrate`, owns the
 step count and guards, the amplitude limit, envelope, history, chunks and progress, the verdict and the
 result; a **stepper** only advances the state of one kind of model.  Steppers today:
-:class:`~antiresonance.analysis.rk4_stepper.AssembledRK4` (RK4 on assembled matrices) and
-:class:`~antiresonance.analysis.ttmm.TransferNewmark` (Newmark steps swept over a shaft line's stations).
+:class:`~antiresonance.analysis.transient.rk4_stepper.AssembledRK4` (RK4 on assembled matrices) and
+:class:`~antiresonance.analysis.transient.ttmm.TransferNewmark` (Newmark steps swept over a shaft line's stations).
 A new one (a nonlinear-bearing Newmark, an exponential integrator) is one file implementing :class:`Stepper`.
 
-The step rule, written once for every time integration of this package (run-ups and the Floquet
-monodromy propagation, :func:`antiresonance.analysis.floquet.steps_per_period`):
-
-.. math::
-
-    h = \min\Bigl(\frac{\kappa}{\max|\lambda|},\; \frac{2\pi}{N\,\omega_{max}}\Bigr), \qquad
-    \omega_{max} = \max(\omega_{forcing},\; \max|\mathrm{Im}\,\lambda|),
-
-λ the eigenvalues that bound an explicit method's step (none for an unconditionally stable one), κ =
-``stability_factor``, N = ``points_per_period`` and :math:`\omega_{forcing}` the fastest forcing: for a run-up
-:math:`\max(\Omega_{end}, H\,\Omega_{ex})`, H the number of harmonics of the excitation law (its
-``harmonics``) when the bearings are modulated.
+The step rule (:class:`~antiresonance.solvers.step_rule.StepControl`, :func:`~antiresonance.solvers.step_rule.step_rule`) is
+written once for every time integration of the package, in :mod:`antiresonance.solvers.step_rule`.
 """
 
 from __future__ import annotations
@@ -30,7 +20,8 @@ from typing import NamedTuple, Protocol
 
 import numpy as np
 
-from ..errors import require
+from ...errors import require
+from ...solvers.step_rule import StepControl
 
 
 @dataclass(frozen=True)
@@ -64,74 +55,6 @@ class RunUp:
     @property
     def revolutions(self) -> float:
         return (self.speed_start + self.speed_end) / 2 * self.duration / (2 * math.pi)
-
-
-@dataclass(frozen=True)
-class StepControl:
-    """How we integrate: the step rule (module docstring) or a fixed ``step`` in s."""
-
-    points_per_period: float = 16.0
-    stability_factor: float = 2.0
-    step: float | None = None
-
-    def __post_init__(self) -> None:
-        require(math.isfinite(self.points_per_period) and self.points_per_period >= 8, "points_per_period",
-                self.points_per_period, "must be ≥ 8")
-        require(math.isfinite(self.stability_factor) and 0 < self.stability_factor <= 2.5, "stability_factor",
-                self.stability_factor, "must be in (0, 2.5] (RK4 is unstable beyond about 2.78)")
-        if self.step is not None:
-            require(math.isfinite(self.step) and self.step > 0, "step", self.step, "must be > 0 s")
-
-    def halved(self) -> "StepControl":
-        """The same rule at half the step."""
-        if self.step is not None:
-            return StepControl(self.points_per_period, self.stability_factor, self.step / 2)
-        return StepControl(2 * self.points_per_period, self.stability_factor / 2)
-
-
-@dataclass(frozen=True)
-class StepRule:
-    """The quantities that set the step (module docstring): max|λ| (1/s, 0 when no stability bound applies),
-    ω_max (rad/s), κ and N."""
-
-    lambda_max: float
-    omega_max: float
-    stability_factor: float
-    points_per_period: float
-
-    @property
-    def step(self) -> float:
-        """h, s."""
-        h_accuracy = 2 * math.pi / (self.points_per_period * self.omega_max)
-        if self.lambda_max <= 0:
-            return h_accuracy
-        return min(self.stability_factor / self.lambda_max, h_accuracy)
-
-    def steps_over(self, span: float) -> int:
-        """The number of steps of at most h that cover ``span`` s."""
-        accuracy = math.ceil(self.points_per_period * span * self.omega_max / (2 * math.pi))
-        if self.lambda_max <= 0:
-            return accuracy
-        return max(math.ceil(span * self.lambda_max / self.stability_factor), accuracy)
-
-    @property
-    def limited_by(self) -> str:
-        if self.lambda_max <= 0:
-            return "accuracy"
-        accuracy = 2 * math.pi / (self.points_per_period * self.omega_max)
-        return "stability" if self.stability_factor / self.lambda_max < accuracy else "accuracy"
-
-
-def step_rule(points_per_period: float, stability_factor: float, frequencies, eigenvalues=()) -> StepRule:
-    """The :class:`StepRule` for forcing ``frequencies`` (rad/s) and the arrays of ``eigenvalues`` (1/s) that
-    bound the step (e.g. the system's at each extreme of the modulation; none for an unconditionally stable
-    method)."""
-    lam_max, omega_modes = 0.0, 0.0
-    for lam in eigenvalues:
-        lam = np.asarray(lam)
-        lam_max = max(lam_max, float(np.max(np.abs(lam))))
-        omega_modes = max(omega_modes, float(np.max(np.abs(lam.imag))))
-    return StepRule(lam_max, max(max(frequencies), omega_modes), stability_factor, points_per_period)
 
 
 def forcing_frequencies(excitation, runup: RunUp) -> tuple[float, float]:
@@ -168,7 +91,7 @@ class Stepper(Protocol):
     step rule applied to it, with a description); the steady response (:meth:`steady`); the largest step at
     which it is stable (:meth:`stable_step`, inf if unconditionally stable); the largest real part of the
     system at a speed (:meth:`growth_rate`: of its eigenvalues, or of its Floquet exponents when the bearings
-    are modulated, :func:`antiresonance.analysis.floquet.growth_rate`); whether its matrices depend on
+    are modulated, :func:`antiresonance.analysis.periodic.floquet.growth_rate`); whether its matrices depend on
     speed (``speed_dependent``); and its ``name``.
     """
 

@@ -10,9 +10,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..models.system import RotorSystem
+from ...models.system import RotorSystem
+from ..linear.modes import modes
 from .maps import DesignMap
-from .modes import modes
 
 
 def rule_frequencies(system: RotorSystem, orders=(1, 2, 3), n_modes: int | None = None) -> list[dict]:

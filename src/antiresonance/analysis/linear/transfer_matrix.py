@@ -32,9 +32,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..models.shaft_line import ShaftLine
+from ...models.shaft_line import ShaftLine
+from .peaks import refined_peaks
 from .response import ResponseResult, dof_curves, station_amplitudes
-from .steady_peaks import refined_peaks
 
 BATCH = 256  # λ values per vectorised sweep
 

@@ -25,12 +25,13 @@ from typing import Any
 
 import numpy as np
 
-from ..bearings.excitation import Excitation
-from ..errors import require
-from .floquet import FloquetControl, floquet_path
-from .methods import model_run_up
-from .peaks import peaks_near
-from .runup import RunUp, StepControl, excitation_attrs, first_critical_peak
+from ...bearings.excitation import Excitation, excitation_attrs
+from ...errors import require
+from ...solvers.step_rule import StepControl
+from ..linear.peaks import peaks_near
+from ..methods import model_run_up
+from ..periodic.floquet import FloquetControl, floquet_path
+from ..transient.runup import RunUp, first_critical_peak
 
 
 @dataclass(frozen=True, eq=False)

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..models.system import RotorSystem
+from ...models.system import RotorSystem
 
 OSCILLATORY = 1e-9  # |Im λ| / |λ| below which a root counts as real (overdamped)
 

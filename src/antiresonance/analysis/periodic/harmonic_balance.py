@@ -1,7 +1,7 @@
 r"""Steady unbalance response of the system with time-periodic bearings, by harmonic balance (Hill's method).
 
 At a constant speed Ω the unbalance force :math:`f = \mathrm{Re}[u\,\Omega^2 e^{i\Omega t}]` drives the
-periodic system of :mod:`antiresonance.analysis.periodic_system`.  The family
+periodic system of :mod:`antiresonance.analysis.periodic.system`.  The family
 :math:`e^{i(\Omega + k\Omega_{ex})t}` is closed under multiplication by the coefficients, so the steady
 response is
 
@@ -12,7 +12,7 @@ response is
 with :math:`q_k` the solution of the Hill block system at :math:`s = i\Omega`, :math:`f_0 = u\Omega^2`
 (one sparse LU per speed; a shaft line is re-assembled at every speed, its bearing coefficients following it).
 At ε = 0 only :math:`q_0` is non-zero and it is the analytic response of
-:func:`antiresonance.analysis.response.unbalance_response`.  :math:`q_k` is the sideband at
+:func:`antiresonance.analysis.linear.response.unbalance_response`.  :math:`q_k` is the sideband at
 :math:`\Omega + k\Omega_{ex}` (its amplitude is :math:`|q_k|`).
 
 Time-domain maximum.  With :math:`Q(\theta) = \sum_k q_k e^{ik\theta}` the displacement is
@@ -34,10 +34,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg.lapack import zgbsv as GBSV
 
-from ..errors import require
-from ..solvers.waveform import fourier_coefficients
-from ..units import to_rpm
-from .peaks import peaks_near
+from ...bearings.excitation import excitation_attrs
+from ...errors import require
+from ...solvers.waveform import fourier_coefficients
+from ...units import to_rpm
+from ..linear.peaks import peaks_near
 
 OVERSAMPLING = 12  # θ samples per harmonic for the time-domain maximum (then refined by a parabola)
 
@@ -125,7 +126,7 @@ def major_axis(y_hat: np.ndarray, z_hat: np.ndarray) -> np.ndarray:
     r"""Major semi-axis of the orbit :math:`\mathrm{Re}[(\hat y, \hat z)e^{i\phi}]`: the larger singular value
     of :math:`[[\mathrm{Re}\,\hat y, -\mathrm{Im}\,\hat y], [\mathrm{Re}\,\hat z, -\mathrm{Im}\,\hat z]]`,
     :math:`\sigma^2 = \tfrac12\bigl(F + \sqrt{F^2 - 4\det^2}\bigr)`, F the squared Frobenius norm (the closed
-    form of :func:`antiresonance.analysis.response.ellipse_axes`, for large batches)."""
+    form of :func:`antiresonance.analysis.linear.response.ellipse_axes`, for large batches)."""
     frobenius = np.abs(y_hat) ** 2 + np.abs(z_hat) ** 2
     det = (y_hat.conj() * z_hat).imag
     return np.sqrt(0.5 * (frobenius + np.sqrt(np.maximum(frobenius**2 - 4 * det**2, 0.0))))
@@ -163,7 +164,7 @@ def periodic_maximum(values: np.ndarray, axis: int) -> np.ndarray:
 
 class _Speed:
     r"""One speed's Hill system condensed on the modulated dofs S (module docstring of
-    :mod:`antiresonance.analysis.periodic_system`): the solves with the diagonal blocks
+    :mod:`antiresonance.analysis.periodic.system`): the solves with the diagonal blocks
     :math:`D_k = s_k^2 M + s_k\hat C_0 + \hat K_0` (banded LU) are cached per order k."""
 
     def __init__(self, system, excitation, speed: float, wave_harmonics: int, outputs: np.ndarray):
@@ -294,7 +295,6 @@ def harmonic_balance(model, excitation, speeds, control: HarmonicControl = Harmo
     maximum = time_maximum(harmonics)
     convergence = {"harmonics": h, "tolerance": control.tolerance, "converged": converged, "history": history,
                    "chosen": "fixed" if control.harmonics is not None or not active else "convergence check"}
-    from .runup import excitation_attrs
 
     names = tuple(s.name for s in stations)
     curves = {f"{name}_{c}": maximum[:, s, k] for s, name in enumerate(names) for k, c in enumerate("yzr")}

@@ -9,7 +9,7 @@ damped mode k of natural frequency :math:`\omega_k(\Omega)` resonates at the spe
 
     \Omega + \Omega_{ex} = \omega_k(\Omega) \qquad\text{or}\qquad |\Omega - \Omega_{ex}| = \omega_k(\Omega),
 
-found here on the tracked Campbell lines (:func:`~antiresonance.analysis.campbell.campbell`, linear between
+found here on the tracked Campbell lines (:func:`~antiresonance.analysis.linear.campbell.campbell`, linear between
 its speeds).  :func:`sideband_peaks` then names the run-up's response at each such speed: the largest orbit
 radius of a station within ``WINDOW`` of it, beside the same window of an unmodulated run-up, so that a
 sideband the modulation really excites stands out by its ratio.
@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .peaks import peak_in
+from ..linear.peaks import peak_in
 
 WINDOW = 0.03  # relative half-width of the speed window searched around each combination speed
 

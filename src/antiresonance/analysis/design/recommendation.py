@@ -1,10 +1,10 @@
 r"""Anti-resonance design: where to put Ω_ex and ε, inside the actuator's limits.
 
 :func:`anti_resonance` scans Ω_ex at one depth and compares the Floquet optimum with the rule of the paper
-(:mod:`antiresonance.analysis.rules`) and with the first-order averaging estimate
-(:mod:`antiresonance.analysis.averaging`); :func:`recommend` picks the best point of a Floquet map
-(:mod:`antiresonance.analysis.maps`) inside :class:`Constraints` and verifies it by a run-up and by its Floquet
-exponents.  Both answer a :class:`~antiresonance.analysis.maps.DesignProblem`.
+(:mod:`antiresonance.analysis.design.rules`) and with the first-order averaging estimate
+(:mod:`antiresonance.analysis.periodic.averaging`); :func:`recommend` picks the best point of a Floquet map
+(:mod:`antiresonance.analysis.design.maps`) inside :class:`Constraints` and verifies it by a run-up and by its Floquet
+exponents.  Both answer a :class:`~antiresonance.analysis.design.maps.DesignProblem`.
 """
 
 from __future__ import annotations
@@ -14,13 +14,13 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from ..errors import require
-from .averaging import averaged_decay_rate, combination_group, least_damped_index, modal_form
-from .design_constraints import verify_design
-from .floquet import floquet, mode_labels
-from .harmonic_balance import harmonic_balance
+from ...errors import require
+from ..linear.modes import modes
+from ..periodic.averaging import averaged_decay_rate, combination_group, least_damped_index, modal_form
+from ..periodic.floquet import floquet, mode_labels
+from ..periodic.harmonic_balance import harmonic_balance
+from .constraints import verify_design
 from .maps import DesignProblem, at_depth, floquet_map, runup_point
-from .modes import modes
 from .rules import rule_frequencies
 
 
@@ -124,7 +124,7 @@ OBJECTIVES = ("decay", "operating-max")
 @dataclass(frozen=True)
 class WholeRange:
     """The checks over the whole speed range a recommended point must pass (issue 14 item 3), by
-    :func:`~antiresonance.analysis.design_constraints.verify_design` on each candidate: Floquet-stable at
+    :func:`~antiresonance.analysis.design.constraints.verify_design` on each candidate: Floquet-stable at
     ``stability_grid`` uniform speeds of the run-up range plus every speed where a combination resonance
     Ω_ex ± ω_j ± ω_k can sit, and a harmonic-balance operating-range maximum of ``output`` (over ``speeds``,
     rad/s) no larger than the unmodulated one unless ``allow_increase``.  ``objective``: ``decay`` takes the
@@ -151,7 +151,7 @@ class WholeRange:
         return harmonic_balance(problem.model, at_depth(problem.excitation, 0.0), self.speeds)
 
     def check(self, problem: DesignProblem, point, omega_ex_range, unmodulated) -> dict:
-        """:func:`~antiresonance.analysis.design_constraints.verify_design` of ``point`` (an excitation law)."""
+        """:func:`~antiresonance.analysis.design.constraints.verify_design` of ``point`` (an excitation law)."""
         return verify_design(problem.model, point, problem.speed, self.speeds, self.output, problem.operating_max,
                              omega_ex_range, self.basis, problem.n_modes, self.kind, self.stability_grid,
                              problem.floquet_control, unmodulated)
@@ -196,7 +196,7 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
               progress=None, whole_range: WholeRange | None = None) -> dict:
     """Best design point inside ``constraints``: the grid point of largest least-damped (or ``problem.mode``)
     decay rate of the Floquet map at the problem's speed among those that are stable and whose Ω_ex neighbours
-    at the same ε are stable too (:meth:`~antiresonance.analysis.maps.MapKind.best`), refined in Ω_ex, then
+    at the same ε are stable too (:meth:`~antiresonance.analysis.design.maps.MapKind.best`), refined in Ω_ex, then
     verified by a run-up against the unmodulated one (the model's own integrator, the peak near the problem's
     speed, the operating range up to ``problem.operating_max``) and by its Floquet exponents.  Reports the
     distance in Ω_ex to the nearest unstable grid point of the map (any ε ≤ eps_max).  The ratio ε_C/ε_K and

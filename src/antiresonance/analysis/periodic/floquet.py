@@ -57,15 +57,14 @@ from dataclasses import dataclass, replace
 import numpy as np
 import scipy.linalg
 
-from ..bearings.excitation import Excitation
-from ..errors import require
-from ..models.system import RotorSystem
-from ..solvers.monodromy import propagate
-from ..solvers.sparse import sparse_rows
-from ..solvers.waveform import HEADER
-from .modes import OSCILLATORY
-from .stepper import StepControl, step_rule
-from .transient import excitation_attrs
+from ...bearings.excitation import Excitation, excitation_attrs
+from ...errors import require
+from ...models.system import RotorSystem
+from ...solvers.monodromy import propagate
+from ...solvers.sparse import sparse_rows
+from ...solvers.step_rule import StepControl, step_rule
+from ...solvers.waveform import HEADER
+from ..linear.modes import OSCILLATORY
 
 RESOLUTION = 1e-10  # |μ| below which a multiplier is not resolved by the double-precision monodromy matrix
 MIN_STEPS = 48
@@ -102,7 +101,7 @@ def first_order_terms(system: RotorSystem, excitation) -> tuple[np.ndarray, np.n
     r"""(A_0, terms (m, 2n, 2n), waves (m, width)): :math:`A(\theta) = A_0 + \sum_j g_j(\theta) A_j`.
 
     The modulated matrices come from ``modulation.kernel_matrices(system)``, the contract of the run-up kernel
-    (:func:`antiresonance.analysis.rk4_stepper.assembled_operands`): an :class:`Excitation` gives
+    (:func:`antiresonance.analysis.transient.rk4_stepper.assembled_operands`): an :class:`Excitation` gives
     :math:`A_K, A_C` of the module docstring, a table law such as
     :class:`~antiresonance.bearings.periodic.PeriodicCoefficients` one term per harmonic."""
     n = system.n_dof
@@ -194,7 +193,8 @@ def _ritz_columns(system: RotorSystem, n_modes: int) -> tuple[np.ndarray, np.nda
     orthonormalised into Q.  R = diag(Q, Q) with left inverse L = diag(Qᵀ, (QᵀMQ)⁻¹QᵀM), so that L A R is the
     first-order form of the Galerkin-reduced (QᵀMQ, QᵀCQ, QᵀKQ) and the modulated bearing terms project the
     same way.  The static shapes carry the bearing motion that the modulation excites, which a few modes miss
-    (the turbine needs about 48 complex modes for what 8 modes and 4 static shapes give; docs/floquet.md)."""
+    (on the turbine a few complex modes lose the gain that 4 modes and the static shapes keep: the mechanism table
+    of docs/harmonic_balance.md)."""
     mass = system.mass
     stiffness = system.stiffness + 0.5 * (system.bearing_stiffness + system.bearing_stiffness.T)
     modes_q = scipy.linalg.eigh(stiffness, mass, subset_by_index=[0, n_modes - 1])[1]

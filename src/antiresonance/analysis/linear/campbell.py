@@ -1,7 +1,7 @@
 r"""Campbell diagram and critical speeds from the assembled matrices, modes tracked by shape.
 
 At each speed Ω the lowest oscillatory modes of the system at that speed (bearings and gyroscopic terms at Ω;
-:func:`antiresonance.analysis.eigen.damped_modes`) are computed, and each is matched to a mode of the previous
+:func:`antiresonance.analysis.linear.eigen.damped_modes`) are computed, and each is matched to a mode of the previous
 speed by its shape: the assignment maximises :math:`\sum \mathrm{MAC}` with a small penalty on the frequency
 jump, cost :math:`1 - \mathrm{MAC}_{ij} + |\omega_j - \omega_i|/\omega_i` (Hungarian algorithm), so that lines
 that cross or veer keep their identity instead of being re-sorted by frequency.  A few more modes than
@@ -59,7 +59,7 @@ class CampbellResult(ModalQuantities):
     def to_xarray(self):
         import xarray as xr
 
-        from ..units import to_rpm
+        from ...units import to_rpm
 
         crit = self.critical_speeds
         return xr.Dataset(

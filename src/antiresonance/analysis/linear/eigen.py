@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..models.system import RotorSystem
+from ...models.system import RotorSystem
 from .modes import OSCILLATORY
 
 DENSE_MAX_STATES = 160

@@ -4,13 +4,13 @@ Newmark average-acceleration steps, each solved by a transfer-matrix sweep over 
 :mod:`antiresonance.solvers.ttmm`), with speed-dependent bearing coefficients modulated as in
 :mod:`antiresonance.bearings.excitation`, gyroscopic moments at the current speed and the unbalance at the
 angle :math:`\varphi = \int\Omega\,dt`.  :class:`TransferNewmark` is a
-:class:`~antiresonance.analysis.stepper.Stepper`; :func:`ttmm_run_up` runs it through the run-up driver
-(:func:`antiresonance.analysis.transient.integrate`).
+:class:`~antiresonance.analysis.transient.stepper.Stepper`; :func:`ttmm_run_up` runs it through the run-up driver
+(:func:`antiresonance.analysis.transient.driver.integrate`).
 
-Step rule: that of :mod:`antiresonance.analysis.stepper` without a stability bound (the scheme is
+Step rule: that of :mod:`antiresonance.analysis.transient.stepper` without a stability bound (the scheme is
 unconditionally stable, so the stiff high modes of a finely lumped shaft cost nothing; ``stability_factor``
 does not apply).  Newmark's period error is :math:`(\omega h)^2/12` (0.8% at N = 20 for the fastest forcing),
-so step halving (:func:`antiresonance.analysis.runup.peak_changes`) is the accuracy check.
+so step halving (:func:`antiresonance.analysis.transient.runup.peak_changes`) is the accuracy check.
 
 :func:`newmark_reference` is the plain-NumPy reference of the kernel on the assembled matrices (dense
 solve instead of the sweep); it also takes a nonlinear bearing force hook, iterated to convergence within
@@ -24,15 +24,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..bearings.excitation import Excitation
-from ..errors import require
-from ..models.shaft_line import ShaftLine
-from ..solvers.ttmm import TransferOperands, ttmm_chunk
-from ..solvers.waveform import waveform_values
-from .floquet import growth_rate
-from .stepper import RunUp, StepControl, Steady, forcing_frequencies, step_rule
-from .transfer_matrix import Chain, steady_amplitudes, steady_criticals
-from .transient import RunUpResult, integrate
+from ...bearings.excitation import Excitation
+from ...errors import require
+from ...models.shaft_line import ShaftLine
+from ...solvers.step_rule import StepControl, step_rule
+from ...solvers.ttmm import TransferOperands, ttmm_chunk
+from ...solvers.waveform import waveform_values
+from ..linear.transfer_matrix import Chain, steady_amplitudes, steady_criticals
+from ..periodic.floquet import growth_rate
+from .driver import RunUpResult, integrate
+from .stepper import RunUp, Steady, forcing_frequencies
 
 
 def bearing_tables(line: ShaftLine) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
