@@ -4,7 +4,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: run test bench report-check clean
+.PHONY: run test lint docs docs-check bench report-check clean
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -20,6 +20,16 @@ run: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
+
+lint: $(STAMP)  # ruff (lint and import order, pyproject.toml) and pyflakes over everything we ship
+	$(BIN)/ruff check .
+	$(BIN)/pyflakes src tests benchmarks examples docs
+
+docs: run  # the numbers the docs quote, recomputed (docs/numbers.py; the reproductions come from `make run`)
+	$(BIN)/python docs/numbers.py refresh
+
+docs-check: $(STAMP)  # every generated block as its snapshot renders it
+	$(BIN)/python docs/numbers.py check
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/jeffcott_runup.py
