@@ -37,6 +37,7 @@ SNAPSHOTS = ROOT / "docs" / "numbers"
 DOCUMENTS = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
 BLOCK = re.compile(r"(<!-- numbers: (?P<name>[\w.-]+) -->\n)(?P<body>.*?)(<!-- /numbers -->)", re.S)
 TOLERANCE = {"rel": 1e-6, "abs": 1e-12}  # recomputed command outputs against their snapshot (same code, any machine)
+SNAPSHOT_DIGITS = 7  # significant digits a snapshot keeps: ARPACK's random start moves the 9th (the docs show ≤ 5)
 
 
 @dataclass(frozen=True)
@@ -349,8 +350,19 @@ def refresh(names) -> None:
     SNAPSHOTS.mkdir(exist_ok=True)
     for name in names:
         print(f"docs/numbers.py: {name}", file=sys.stderr)
-        (SNAPSHOTS / f"{name}.json").write_text(json.dumps(SOURCES[name].compute(), indent=1, ensure_ascii=False,
-                                                           sort_keys=True) + "\n")
+        (SNAPSHOTS / f"{name}.json").write_text(json.dumps(_rounded(SOURCES[name].compute()), indent=1,
+                                                           ensure_ascii=False, sort_keys=True) + "\n")
+
+
+def _rounded(value):
+    """``value`` with every float to :data:`SNAPSHOT_DIGITS` significant digits."""
+    if isinstance(value, float):
+        return float(f"{value:.{SNAPSHOT_DIGITS}g}") if math.isfinite(value) else value
+    if isinstance(value, dict):
+        return {key: _rounded(item) for key, item in value.items()}
+    if isinstance(value, list):
+        return [_rounded(item) for item in value]
+    return value
 
 
 def differences(expected, actual, path: str = "") -> list[str]:
