@@ -48,6 +48,7 @@ class Source:
     files: tuple[str, ...] = ()
     command: tuple[str, ...] = ()
     keep: tuple[str, ...] = ()  # the keys of the command's JSON that the blocks quote
+    drop: tuple[str, ...] = ()  # keys left out wherever they appear below those (what no block quotes)
 
 
     def compute(self) -> dict:
@@ -62,7 +63,8 @@ class Source:
         if done.returncode not in (0, 1):
             raise SystemExit(f"docs/numbers.py: `antiresonance {' '.join(self.command)}` failed:\n{done.stderr}")
         result = json.loads(done.stdout)
-        return {"command": "antiresonance " + " ".join(self.command), "json": {k: result[k] for k in self.keep}}
+        return {"command": "antiresonance " + " ".join(self.command),
+                "json": _without({k: result[k] for k in self.keep}, self.drop)}
 
 
 CAMPBELL, STABILITY, RESPONSE = ("critical_speeds",), ("level1", "onset_speed_rad_s"), ("api684",)
@@ -78,8 +80,10 @@ SOURCES = {
                                     "least_damped_mode", "decay_rate_per_s", "stable", "excitation")),
     "ross_tutorial_campbell": Source(command=("campbell", "examples/ross_tutorial.toml", "--speeds", "0:1200:50",
                                               "--json"), keep=CAMPBELL),
+    # the whirl of a mode at rest (no gyroscopic split) is the sign of an arbitrary eigenvector phase: left out
     "ross_tutorial_modes": Source(command=("campbell", "examples/ross_tutorial.toml", "--speeds", "0:1200:4",
-                                           "--json"), keep=("speeds_rad_s", "modes")),
+                                           "--json"), keep=("speeds_rad_s", "modes"),
+                                  drop=("whirl", "mac_with_previous")),
     "ross_tutorial_stability": Source(command=("stability", "examples/ross_tutorial.toml", "--speeds", "0:1200:40",
                                                "--json"), keep=STABILITY),
     "ross_tutorial_response": Source(command=("response", "examples/ross_tutorial.toml", "--json"), keep=RESPONSE),
@@ -156,11 +160,13 @@ def _api684(values: dict) -> str:
         if row["near"] not in largest or row["amplitude_m"] > largest[row["near"]]["amplitude_m"]:
             largest[row["near"]] = row
     for row in sorted(largest.values(), key=lambda r: r["speed_rad_s"]):
-        af = "—" if row["amplification_factor"] is None else f"{row['amplification_factor']:.2f}"
+        af = "n/d" if row["amplification_factor"] is None else f"{row['amplification_factor']:.2f}"
         out.append(f"| {row['dof']} | {row['near']} | {row['speed_rad_s']:.1f} | {row['amplitude_m'] * 1e6:.2f} | "
                    f"{af} | {row['separation_margin_pct']:.1f} | {row['required_separation_margin_pct']:.1f} | "
                    f"{'yes' if row['pass'] else 'no'} |")
-    return "\n".join(out) + "\n"
+    notes = [f"* {row['dof']} at {row['speed_rad_s']:.1f} rad/s: AF {row['amplification_factor_status']}"
+             for row in sorted(largest.values(), key=lambda r: r["speed_rad_s"]) if row["amplification_factor"] is None]
+    return "\n".join(out + ([""] + notes if notes else [])) + "\n"
 
 
 # ROSS 2.3.0, 16 Euler-Bernoulli elements per 0.25 m, no shear: damped frequencies (rad/s) and log decs of the
@@ -352,6 +358,15 @@ def refresh(names) -> None:
         print(f"docs/numbers.py: {name}", file=sys.stderr)
         (SNAPSHOTS / f"{name}.json").write_text(json.dumps(_rounded(SOURCES[name].compute()), indent=1,
                                                            ensure_ascii=False, sort_keys=True) + "\n")
+
+
+def _without(value, keys):
+    """``value`` with the dict entries named ``keys`` left out at every depth."""
+    if isinstance(value, dict):
+        return {k: _without(v, keys) for k, v in value.items() if k not in keys}
+    if isinstance(value, list):
+        return [_without(item, keys) for item in value]
+    return value
 
 
 def _rounded(value):

@@ -47,11 +47,46 @@ def test_amplification_factor_against_the_closed_form():
     row = rows[0]
     assert row["speed_rad_s"] == pytest.approx(peak.x, rel=1e-6)
     assert row["amplitude_m"] == pytest.approx(top, rel=1e-6)
-    assert row["amplification_factor"] == pytest.approx(peak.x / (n2 - n1), rel=1e-4)
+    assert row["amplification_factor"] == pytest.approx(peak.x / (n2 - n1), rel=1e-7)
     assert row["amplification_factor"] == pytest.approx(1 / (2 * 0.02), rel=0.02)  # ≈ 1/2ζ for light damping
     required = 17 * (1 - 1 / (row["amplification_factor"] - 1.5))
     assert row["required_separation_margin_pct"] == pytest.approx(min(16.0, required))
     assert row["pass"] == (row["separation_margin_pct"] >= row["required_separation_margin_pct"])
+
+
+def test_a_half_power_point_beyond_the_sweep_is_found_on_the_response():
+    """Issue 21 item 3: a sweep that ends just past the peak leaves its upper half-power point outside; it is
+    found on the analytic response beyond the sweep, to the same AF as the closed form (was: no AF, no margin
+    required, and a critical 5 % below the operating range passed)."""
+    system, closed = single_mode()
+    speeds = np.linspace(0.0, 100.5, 202)  # the peak near 100 rad/s, its upper half-power point near 102
+    evaluate = lambda at: dof_curves(("mass",), station_amplitudes(station_response(system, at))[0])  # noqa: E731
+    row = assessment(unbalance_response(system, speeds), evaluate, (105.0, 150.0))[0]
+    peak = minimize_scalar(lambda s: -closed(s), bounds=(90.0, 110.0), method="bounded", options={"xatol": 1e-10})
+    n1, n2 = (brentq(lambda s: closed(s) - closed(peak.x) / np.sqrt(2), *bracket)
+              for bracket in ((80.0, peak.x), (peak.x, 130.0)))
+    assert n2 > speeds[-1]
+    assert row["amplification_factor"] == pytest.approx(peak.x / (n2 - n1), rel=1e-7)
+    assert row["amplification_factor_status"] == "determined"
+    assert row["required_separation_margin_pct"] == 16.0 and not row["pass"]  # AF ≈ 25, SM 4.8 %
+
+
+def test_an_undetermined_amplification_factor_never_passes_a_close_critical():
+    """A peak that never falls to 1/√2 of itself (a shoulder on a plateau) has no half-power AF: the row says
+    why and is held to the largest margin any AF requires (16 % below the range), so it fails 5 % below the
+    range and passes 23 % below it."""
+    from types import SimpleNamespace
+
+    shoulder = lambda at: {"mass_r": 1.0 + 0.25 * np.exp(-((np.asarray(at) - 100.0) / 2.0) ** 2)}  # noqa: E731
+    speeds = np.linspace(50.0, 150.0, 201)
+    response = SimpleNamespace(speeds=speeds, curves=lambda: shoulder(speeds),
+                               peaks=[{"dof": "mass_r", "near": "mode 1", "speed_rad_s": 100.0, "amplitude_m": 1.25}])
+    close, far = (assessment(response, shoulder, operating)[0] for operating in ((105.0, 150.0), (130.0, 150.0)))
+    assert close["amplification_factor"] is None and close["amplification_factor_status"].startswith("not determined")
+    assert "lower half-power point: the curve does not fall to it between 25 and 100 rad/s" in \
+        close["amplification_factor_status"]
+    assert close["required_separation_margin_pct"] == 16.0 and not close["pass"]
+    assert far["separation_margin_pct"] == pytest.approx(100 * 30 / 130) and far["pass"]
 
 
 def test_jeffcott_peak_is_not_grid_limited(paper_system):

@@ -80,3 +80,16 @@ def test_shift_invert_equals_dense_on_a_larger_line():
     dense = np.sort(lam[lam.imag > 1e-9 * np.abs(lam)].imag)[:8]
     np.testing.assert_allclose(sparse.frequencies, dense, rtol=1e-9)
     assert np.all(np.diag(mac(sparse.shapes, sparse.shapes)) > 1 - 1e-12)
+
+
+def test_an_overdamped_crossing_is_no_critical_speed():
+    """Issue 21 item 4: on the turbine's soft low-speed bearings a film root with ζ ≈ 1 crosses the 1× line at
+    about 10 rad/s (log dec near 100); a mode with ζ ≥ 1/√2 has no resonance peak (the one-dof unbalance
+    response has a maximum only for ζ < 1/√2), so it is listed apart, not among the critical speeds."""
+    from antiresonance.analysis.linear.campbell import OVERDAMPED
+    from antiresonance.io.model_file import load_model
+
+    result = campbell(load_model("examples/turbine.toml").model, np.linspace(0.0, 1600.0, 50), 8)
+    assert result.critical_speeds and all(row["damping_ratio"] < OVERDAMPED for row in result.critical_speeds)
+    assert [row["damping_ratio"] > 0.99 and row["speed_rad_s"] < 20.0 for row in result.overdamped_crossings] == [True]
+    assert result.to_dict()["overdamped_crossings"] == list(result.overdamped_crossings)

@@ -5,7 +5,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from builders import two_dof
+from builders import onset, two_dof, whirl_line
 
 from antiresonance.analysis.design.maps import DesignProblem, floquet_map, runup_point
 from antiresonance.analysis.design.recommendation import Constraints, anti_resonance, recommend
@@ -85,6 +85,31 @@ def test_rule_frequencies_of_jeffcott(jeffcott):
     rules = {r["rule"]: r["omega_ex_rad_s"] / OMEGA0 for r in rule_frequencies(system)}
     assert rules["(ω3 - ω1)/1"] == pytest.approx(6.566 - 0.9688, abs=2e-3)
     assert rules["2ω2/1"] == pytest.approx(2 * 0.97235, abs=1e-4)
+
+
+def test_no_difference_rule_between_the_two_halves_of_a_split_pair(jeffcott):
+    """Issue 21 item 4: modes 1 and 2 of the Jeffcott rotor (vertical and horizontal, 0.84 rad/s apart, less
+    than their decay rates 20.5 + 2.6 1/s) are one resonance: (ω2 − ω1)/n is no Ω_ex candidate (a pad
+    moving at 0.3-0.8 rad/s), while every pair of distinct modes keeps its difference and sum."""
+    system, _ = jeffcott
+    rules = {r["rule"] for r in rule_frequencies(system)}
+    assert not any(rule.startswith("(ω2 - ω1)") for rule in rules)
+    assert {"(ω2 + ω1)/1", "(ω3 - ω2)/1", "(ω3 - ω1)/1", "(ω3 + ω2)/1"} <= rules
+    assert not [c for c in modes(system).candidates() if c["kind"] == "difference" and c["mode_j"] == 2]
+
+
+def test_a_band_unstable_without_the_modulation_is_not_named_by_a_rule():
+    """Issue 21 item 4: past its eigenvalue onset the whirl line is unstable at every Ω_ex and ε: the bands of
+    its Floquet map are that instability, named so, not the nearest combination resonance."""
+    line = whirl_line()
+    speed = 1.4 * onset(line)
+    system = line.system(speed)
+    chart = floquet_map(DesignProblem(system, Excitation(eps=0.1, omega_ex=100.0)), np.linspace(200.0, 400.0, 5),
+                        [0.05, 0.1])
+    bands = instability_bands(chart, system)
+    assert bands and all(b["kind"] == "unmodulated" and b["rule_omega_ex_rad_s"] is None for b in bands)
+    assert all(b["nearest_rule"].startswith("unstable without the modulation") for b in bands)
+    assert all(b["unmodulated_max_real_per_s"] > 0 for b in bands)
 
 
 def test_recommend_inside_constraints(jeffcott):

@@ -122,3 +122,29 @@ def test_a_run_stops_at_a_bearing_clearance_and_says_so():
     assert "bearing clearance: the orbit at left passed its radial clearance 2 µm" in result.message
     crossing = free.speeds[np.argmax(free.curves()["left_r"] > 2e-6)]
     assert result.speeds[-1] == pytest.approx(crossing, abs=2 * runup.acceleration * 2 * np.pi / crossing + 1.0)
+
+
+def test_the_whirl_of_a_growing_motion_is_measured_without_the_unbalance_response():
+    """Issue 21 item 2: a whip at 0.42 × the running speed growing under a synchronous unbalance response ten
+    times larger (an elliptical orbit: forward and backward parts) was reported at the synchronous frequency.
+    The bands the forced response sweeps (±Ω(t) of the run-up's unbalance) are left out of the spectral peak:
+    the frequency is the whip's to 0.5 % and the growth rate its own."""
+    from types import SimpleNamespace
+
+    from antiresonance.analysis.transient.driver import forced_frequencies, measured_whirl
+    from antiresonance.solvers.envelope import RING
+
+    runup, law = RunUp(0.0, 700.0, 40.0), Excitation()
+    t = np.linspace(13.0, 14.0, min(RING, 4000))  # Ω from 520 to 560 rad/s
+    phi = runup.speed_start * t + 0.5 * runup.acceleration * t**2
+    whip, sigma = 0.42 * 540.0, 1.5
+    w = (10.0 * np.exp(1j * phi) + 3.0 * np.exp(-1j * phi) * (1 + 0.1 * (t - 13.0))
+         + 0.5 * np.exp((sigma + 1j * whip) * (t - 13.0)))
+    ring = np.zeros((RING, 3))
+    ring[:t.size] = np.column_stack([t, w.real, w.imag])
+    recorder = SimpleNamespace(ring=ring, ring_shift=0)
+    frequency, rate = measured_whirl(recorder, t.size, 0, 13.0, lambda at: forced_frequencies(runup, law, at))
+    assert frequency == pytest.approx(whip, rel=5e-3)
+    assert rate == pytest.approx(sigma, rel=0.05)
+    unfiltered, _ = measured_whirl(recorder, t.size, 0, 13.0)
+    assert abs(unfiltered) > 500.0  # without the forced part removed: the unbalance response's frequency

@@ -40,3 +40,29 @@ def test_stable_rotor_verdict_and_least_log_dec():
     lam = lam[np.argsort(lam.imag)][:8]
     assert result.min_log_dec[3] == pytest.approx(np.min(-2 * np.pi * lam.real / lam.imag), rel=1e-9)
     assert result.verdict == ("pass" if result.assessed()[0] >= 0.1 else "marginal")
+
+
+def test_a_rotor_unstable_from_standstill_gets_a_verdict_not_a_division_by_zero():
+    """Issue 21: a Jeffcott rotor whose bearings' cross-coupling makes it unstable at Ω = 0 has its onset at
+    the lowest speed checked, 0: no whirl frequency ratio (no ratio to a speed of 0; was ZeroDivisionError),
+    and the verdict says so, in the message and the JSON."""
+    import json
+
+    from antiresonance.io.model_file import load_model
+
+    spec = load_model("examples/jeffcott.toml", ["bearing.stiffness_relative=[[1.5, -30.0], [30.0, 7.0]]"])
+    result = stability_threshold(spec.model, np.linspace(0.0, 400.0, 5), 8, (0.0, 400.0))
+    assert result.onset_speed == 0.0 and result.whirl_frequency_ratio is None
+    assert result.verdict == "unstable" and not result.stable
+    assert "unstable from 0.00 rad/s, the lowest speed checked" in result.message()
+    assert json.loads(json.dumps(result.to_dict()))["whirl_frequency_ratio"] is None
+
+
+def test_the_stability_check_covers_the_operating_range_whatever_the_speeds():
+    """Issue 21 item 1: speeds that miss the operating range get speeds inside it (the verdict is for it)."""
+    line = ross_tutorial(cross_per_speed=40.0)
+    result = stability_threshold(line, np.linspace(0.0, 300.0, 4), 4, (600.0, 900.0))
+    inside = result.speeds[(result.speeds >= 600.0) & (result.speeds <= 900.0)]
+    assert inside.size >= 9 and inside[0] == 600.0 and inside[-1] == 900.0
+    least, at, low, high = result.assessed()
+    assert (low, high) == (600.0, 900.0) and 600.0 <= at <= 900.0

@@ -2,6 +2,7 @@
 
 import json
 
+import numpy as np
 import pytest
 from conftest import EXAMPLE, ROOT
 
@@ -27,7 +28,11 @@ def test_stability_json(capsys, tmp_path):
     data = run_json(capsys, ["stability", str(EXAMPLE), "--speeds", "0:2400:5", "--operating-range", "400:1000",
                              "--figure", str(tmp_path / "s.png")])
     assert data["onset_speed_rad_s"] is None and data["whirl_frequency_ratio"] is None
-    assert len(data["min_log_dec"]) == 5 and data["level1"]["verdict"] in ("pass", "marginal")
+    assert data["level1"]["verdict"] in ("pass", "marginal")
+    # the five speeds asked for, and the operating range checked too (one of the five lies inside it)
+    speeds = np.array(data["speeds_rad_s"])
+    assert {0.0, 600.0, 1200.0, 1800.0, 2400.0} <= set(speeds.tolist()) and len(data["min_log_dec"]) == speeds.size
+    assert np.count_nonzero((speeds >= 400.0) & (speeds <= 1000.0)) >= 9
 
 
 def test_response_api684_and_verdict(capsys, tmp_path):

@@ -90,6 +90,43 @@ def test_runup_past_the_onset_stops_on_the_growing_subsynchronous_whirl(spec, on
         assert np.all(np.diff(saved["time"].values) > 0) and np.all(saved["envelope"].values[-1, :, 2] > 0)
 
 
+def test_the_whip_frequency_is_the_one_in_the_runs_own_history(tmp_path):
+    """Issue 21 item 2: the whirl the verdict names is where the spectrum of the run's saved history has its
+    largest subsynchronous peak (the last 1.5 s before the stop, Hann window), within 3 %."""
+    import xarray as xr
+
+    process = cli("runup", "--no-progress", "--history", "0.002", "--out", str(tmp_path / "whip.nc"))
+    assert process.returncode == 1, process.stderr
+    growth = json.loads(process.stdout)["growth"]
+    with xr.open_dataset(tmp_path / "whip.nc") as saved:
+        t = saved["history_time"].values
+        dofs = list(saved["dof"].values)
+        y = saved["history"].values[:, dofs.index(f"{growth['station']}_y")]
+        z = saved["history"].values[:, dofs.index(f"{growth['station']}_z")]
+    last = t > t[-1] - 1.5
+    w = (y + 1j * z)[last]
+    spectrum = np.abs(np.fft.fft((w - w.mean()) * np.hanning(w.size), 16 * w.size))
+    frequencies = 2 * np.pi * np.fft.fftfreq(16 * w.size, t[1] - t[0])
+    below = np.abs(frequencies) < 0.8 * growth["speed_end_rad_s"]  # the unbalance response is at ±Ω
+    peak = frequencies[below][np.argmax(spectrum[below])]
+    assert growth["frequency_rad_s"] == pytest.approx(peak, rel=0.03)
+
+
+def test_a_sweep_that_misses_the_operating_range_is_not_its_verdict(onset):
+    """Issue 21 item 1: the stability verdict is for the operating range, checked there whatever sweep is asked
+    for.  A sweep of 100-180 rad/s (below the 211 rad/s onset) with an operating range of 220-300 rad/s (past
+    it) was "stable: True", its least log dec taken on the sweep and labelled as the operating range's."""
+    for command in ("response", "stability"):
+        process = cli(command, "--speeds", "100:180:5", "--operating-range", "220:300")
+        assert process.returncode == (0 if command == "response" else 1), process.stderr
+        data = json.loads(process.stdout)
+        level = (data["stability"] if command == "response" else data)["level1"]
+        assert data["stable"] is False and level["verdict"] == "unstable"
+        assert level["range_rad_s"] == [220.0, 300.0] and 220.0 <= level["at_speed_rad_s"] <= 300.0
+        onset_speed = (data["stability"] if command == "response" else data)["onset_speed_rad_s"]
+        assert onset_speed == pytest.approx(onset, rel=1e-3)
+
+
 def test_response_and_stability_say_unstable_on_the_same_range(onset):
     response = cli("response")
     assert response.returncode == 0, response.stderr

@@ -58,6 +58,9 @@ def run(args) -> int:
     human = (f"Campbell diagram, {speeds.size} speeds {speeds[0]:.1f}–{speeds[-1]:.1f} rad/s, "
              f"{result.eigenvalues.shape[1]} modes ({result.method} eigensolution)\ncritical speeds:\n"
              + critical_table(result.critical_speeds, shown))
+    if result.overdamped_crossings:
+        human += ("\noverdamped crossings (ζ ≥ 0.707: no resonance peak, not critical speeds):\n"
+                  + critical_table(result.overdamped_crossings, shown))
     if args.figure:
         write_campbell_figure(result, args.figure, shown, f"Campbell diagram: {spec.source['model'].get('name', '')}"
                               f" ({args.model})")

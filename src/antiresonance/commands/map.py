@@ -119,8 +119,10 @@ def run(args) -> int:
         print(f"best robust grid point: Ω_ex = {omega_ex[best[0]]:.1f} rad/s, ε = {eps[best[1]]:.3f}: {field} = "
               f"{values[best] * kind.scale:.4g} {kind.unit}")
     for band in summary.get("instability_bands", []):
+        near = (band["nearest_rule"] if band["rule_omega_ex_rad_s"] is None else
+                f"near {band['nearest_rule']} = {band['rule_omega_ex_rad_s']:.1f}")
         print(f"unstable at ε = {band['eps']:.3f}: Ω_ex {band['omega_ex_from_rad_s']:.1f}–{band['omega_ex_to_rad_s']:.1f}"
-              f" rad/s (near {band['nearest_rule']} = {band['rule_omega_ex_rad_s']:.1f})")
+              f" rad/s ({near})")
     return 0
 
 

@@ -49,10 +49,15 @@ def assess(spec, speeds, operating):
 def api_table(rows) -> str:
     lines = [f"{'dof':<18}{'near':<24}{'speed rad/s':>12}{'amp µm':>10}{'AF':>8}{'SM %':>8}{'SM req %':>9}  pass"]
     for r in rows:
-        factor = "-" if r["amplification_factor"] is None else f"{r['amplification_factor']:.2f}"
+        factor = "n/d" if r["amplification_factor"] is None else f"{r['amplification_factor']:.2f}"
         lines.append(f"{r['dof']:<18}{r['near']:<24}{r['speed_rad_s']:>12.2f}{r['amplitude_m'] * 1e6:>10.3f}"
                      f"{factor:>8}{r['separation_margin_pct']:>8.1f}{r['required_separation_margin_pct']:>9.1f}  "
                      f"{'yes' if r['pass'] else 'NO'}")
+    undetermined = [r for r in rows if r["amplification_factor"] is None]
+    if undetermined:
+        lines.append("n/d: AF not determined, held to the largest margin any AF requires (16 % below, 26 % above):")
+        lines += [f"  {r['dof']} at {r['speed_rad_s']:.2f} rad/s: {r['amplification_factor_status']}"
+                  for r in undetermined]
     return "\n".join(lines)
 
 

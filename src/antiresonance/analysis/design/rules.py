@@ -31,8 +31,11 @@ def rule_frequencies(system: RotorSystem, orders=(1, 2, 3), n_modes: int | None 
 
 def instability_bands(design_map: DesignMap, system: RotorSystem, n_modes: int | None = None) -> list[dict]:
     """Unstable Ω_ex intervals (max Re ρ > 0) at each ε of a Floquet map, with the nearest rule frequency
-    (of the lowest ``n_modes`` modes, default all)."""
+    (of the lowest ``n_modes`` modes, default all).  When the unmodulated ``system`` is unstable already
+    (an eigenvalue with Re λ ≥ 0), a band is that instability, not a parametric one: it is named so
+    (``kind`` "unmodulated", ``nearest_rule`` "unstable without the modulation") instead of by a rule."""
     rules = rule_frequencies(system, n_modes=n_modes)
+    growth = float(np.max(modes(system).eigenvalues.real))
     bands = []
     for j, eps in enumerate(design_map.eps):
         unstable = design_map.values["max_real"][:, j] > 0
@@ -41,8 +44,12 @@ def instability_bands(design_map: DesignMap, system: RotorSystem, n_modes: int |
             low, high = design_map.omega_ex[start], design_map.omega_ex[stop - 1]
             centre = 0.5 * (low + high)
             nearest = min(rules, key=lambda r: abs(r["omega_ex_rad_s"] - centre))
+            if growth >= 0:
+                nearest = {"rule": f"unstable without the modulation (largest Re λ {growth:.3g} 1/s)",
+                           "kind": "unmodulated", "omega_ex_rad_s": None}
             bands.append({"eps": float(eps), "omega_ex_from_rad_s": float(low), "omega_ex_to_rad_s": float(high),
                           "max_growth_rate_per_s": float(np.max(design_map.values["max_real"][start:stop, j])),
                           "nearest_rule": nearest["rule"], "kind": nearest["kind"],
-                          "rule_omega_ex_rad_s": nearest["omega_ex_rad_s"]})
+                          "rule_omega_ex_rad_s": nearest["omega_ex_rad_s"],
+                          "unmodulated_max_real_per_s": growth})
     return bands

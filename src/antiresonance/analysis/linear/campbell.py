@@ -30,12 +30,14 @@ WEAK_MATCH = 0.6  # MAC below which a step between two speeds is halved to keep 
 MAX_HALVINGS = 3
 CROSSING_TOLERANCE = 1e-8  # relative speed change at which a crossing counts as converged
 CROSSING_MISS = 1e-4  # relative |Im λ − hΩ| above which a refined crossing is dropped (the match was lost)
+OVERDAMPED = 1.0 / np.sqrt(2.0)  # ζ at and above which a crossing is no critical speed: no resonance peak
 
 
 @dataclass(frozen=True, eq=False)
 class CampbellResult(ModalQuantities):
     """Tracked modes over speed: ``eigenvalues`` (speed, mode) complex 1/s; ``whirl`` (speed, mode) of
-    forward|backward|mixed; ``critical_speeds`` rows (speed, frequency rad/s, whirl, log dec, harmonic, mode);
+    forward|backward|mixed; ``critical_speeds`` rows (speed, frequency rad/s, whirl, log dec, harmonic, mode)
+    of the crossings with ζ < :data:`OVERDAMPED`, ``overdamped_crossings`` the same rows of the others;
     ``continuity`` (speed, mode) the MAC of each mode with itself at the previous speed (1 at the first): below
     :data:`WEAK_MATCH` the line was not followed (a mode left or entered the reported set there)."""
 
@@ -47,6 +49,7 @@ class CampbellResult(ModalQuantities):
     method: str
     parameters: dict
     continuity: np.ndarray | None = None
+    overdamped_crossings: tuple = ()
 
     def to_dict(self) -> dict:
         modes = [{"mode": m + 1, "frequency_rad_s": self.frequencies[:, m].tolist(),
@@ -54,7 +57,8 @@ class CampbellResult(ModalQuantities):
                   "whirl": [str(w) for w in self.whirl[:, m]],
                   "mac_with_previous": self.continuity[:, m].tolist()} for m in range(self.eigenvalues.shape[1])]
         return {"speeds_rad_s": self.speeds.tolist(), "modes": modes, "critical_speeds": self.critical_speeds,
-                "harmonics": list(self.harmonics), "method": self.method, "parameters": self.parameters}
+                "overdamped_crossings": list(self.overdamped_crossings), "harmonics": list(self.harmonics),
+                "method": self.method, "parameters": self.parameters}
 
     def to_xarray(self):
         import xarray as xr
@@ -163,7 +167,8 @@ def crossing(model, harmonic: float, low: tuple[float, complex], high: tuple[flo
 
 def critical_speeds(model, speeds: np.ndarray, found: list[DampedModes], count: int,
                     harmonics: tuple[float, ...]) -> list[dict]:
-    """Crossings of each of the first ``count`` tracked modes with each harmonic line h·Ω, by speed."""
+    """Crossings of each of the first ``count`` tracked modes with each harmonic line h·Ω, by speed (critical
+    speeds and overdamped crossings alike: :func:`campbell` parts them)."""
     rows = []
     carried = found[0].eigenvalues.size
     for harmonic in harmonics:
@@ -192,9 +197,14 @@ def campbell(model, speeds, n_modes: int = 8, harmonics=(1.0,)) -> CampbellResul
     continuity = np.ones((speeds.size, count))
     for k in range(1, speeds.size):
         continuity[k] = np.diag(mac(found[k - 1].shapes[:, :count], found[k].shapes[:, :count]))
-    criticals = critical_speeds(model, speeds, found, count, tuple(harmonics))
+    crossings = critical_speeds(model, speeds, found, count, tuple(harmonics))
+    # a mode with ζ ≥ 1/√2 has no resonance: the unbalance response Ω²/|k − mΩ² + icΩ| of one degree of
+    # freedom has a maximum only for ζ < 1/√2 (at Ω²/ω² = 1/(1 − 2ζ²)), so such a crossing (an overdamped
+    # film root on soft low-speed bearings) is no critical speed
+    criticals = [row for row in crossings if row["damping_ratio"] < OVERDAMPED]
+    overdamped = tuple(row for row in crossings if row["damping_ratio"] >= OVERDAMPED)
     system = model.system(float(speeds[0]))
     method = "dense" if 2 * system.n_dof <= DENSE_MAX_STATES else "shift-invert"
     parameters = {key: value for key, value in system.parameters.items() if key != "speed_rad_s"}
     return CampbellResult(speeds, eigenvalues, whirl, criticals, tuple(float(h) for h in harmonics), method,
-                          parameters, continuity)
+                          parameters, continuity, overdamped)

@@ -47,12 +47,22 @@ class ModesResult:
         return np.sort(upper.imag)
 
     def candidates(self, n_modes: int = 3, orders: tuple[int, ...] = (1, 2, 3)) -> list[dict]:
-        """Candidate excitation frequencies (ω_j ∓ ω_i)/n for the lowest ``n_modes`` oscillatory modes."""
-        omegas = self.natural_frequencies()[:n_modes]
+        """Candidate excitation frequencies (ω_j ∓ ω_i)/n for the lowest ``n_modes`` oscillatory modes.
+
+        No difference candidate is offered for two modes closer than their half-power bandwidths (ω_j − ω_i ≤
+        σ_i + σ_j, σ = −Re λ): they are one resonance (the y and z of a split pair), not two modes to couple,
+        and (ω_j − ω_i)/n would be a quasi-static pad motion."""
+        lam = self.eigenvalues
+        upper = lam[(lam.imag > OSCILLATORY * np.abs(lam))]
+        upper = upper[np.argsort(upper.imag)][:n_modes]
+        omegas, decay = upper.imag, -upper.real
         rows = []
         for i in range(len(omegas)):
             for j in range(i + 1, len(omegas)):
-                for kind, value in (("difference", omegas[j] - omegas[i]), ("sum", omegas[j] + omegas[i])):
+                pairs = [("sum", omegas[j] + omegas[i])]
+                if omegas[j] - omegas[i] > decay[i] + decay[j]:
+                    pairs.insert(0, ("difference", omegas[j] - omegas[i]))
+                for kind, value in pairs:
                     for n in orders:
                         rows.append({"mode_i": i + 1, "mode_j": j + 1, "n": n, "kind": kind,
                                      "omega_ex_rad_s": float(value / n)})

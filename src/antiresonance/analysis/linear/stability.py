@@ -10,7 +10,9 @@ frequency ratio is :math:`\mathrm{WFR} = \omega_d/\Omega` of the mode going unst
 oil whirl).
 
 Acceptance, API 684 Level I style (API Standard 684, 2nd ed., 2005, the stability chapter; API 617, 8th ed.,
-2014, Part 1, stability analysis): the least log decrement over the operating range must be at least :data:`REQUIRED_LOG_DEC` = 0.1.  This
+2014, Part 1, stability analysis): the least log decrement over the operating range must be at least
+:data:`REQUIRED_LOG_DEC` = 0.1, checked *over that range* whatever speeds were asked for (speeds that do not
+cover it get :data:`OPERATING_GRID` more inside it: a verdict never speaks of speeds it did not check).  This
 code has no aerodynamic cross-coupling estimate (the Q_A of Level I) — the verdict is for the rotor-bearing
 system as modelled: ``pass`` (δ_min ≥ 0.1), ``marginal`` (0 ≤ δ_min < 0.1: a Level II analysis is needed),
 ``unstable`` (δ_min < 0).
@@ -31,6 +33,7 @@ from .eigen import damped_modes
 REQUIRED_LOG_DEC = 0.1
 DELTA_FLOOR = 2.0 * math.pi * 1e-9
 ONSET_TOLERANCE = 5e-4
+OPERATING_GRID = 9  # speeds added over an operating range that the given speeds do not cover
 
 
 def bisect_onset(unstable, low: float, high: float, tolerance: float) -> tuple[float, float]:
@@ -60,7 +63,11 @@ class StabilityResult:
 
     @property
     def whirl_frequency_ratio(self) -> float | None:
-        return None if self.onset_speed is None else self.onset_frequency / self.onset_speed
+        """ω_d/Ω of the mode going unstable at the onset; None without an onset or when the system is unstable
+        from standstill (no ratio to a speed of 0)."""
+        if self.onset_speed is None or self.onset_speed <= 0:
+            return None
+        return self.onset_frequency / self.onset_speed
 
     @property
     def stable(self) -> bool:
@@ -68,11 +75,10 @@ class StabilityResult:
                     and (self.parametric is None or self.parametric.stable))
 
     def assessed(self) -> tuple[float, float, float]:
-        """(least log dec, at speed, speed range low/high) over the operating range (or the whole grid)."""
+        """(least log dec, at speed, speed range low/high) over the operating range (or the whole grid); the
+        speeds always cover the operating range (:func:`stability_threshold` adds speeds there)."""
         low, high = self.operating if self.operating else (self.speeds[0], self.speeds[-1])
         inside = (self.speeds >= low) & (self.speeds <= high)
-        if not np.any(inside):
-            inside = np.ones_like(self.speeds, dtype=bool)
         k = np.flatnonzero(inside)[np.argmin(self.min_log_dec[inside])]
         least = float(self.min_log_dec[k])
         if self.onset_speed is not None and low <= self.onset_speed <= high:
@@ -90,11 +96,20 @@ class StabilityResult:
 
     def message(self) -> str:
         least, at, low, high = self.assessed()
-        onset = ("no onset of instability in the range" if self.onset_speed is None else
-                 f"onset of instability at {self.onset_speed:.2f} rad/s (whirl frequency ratio "
-                 f"{self.whirl_frequency_ratio:.3f})")
-        frozen = (f"least log dec {least:.4f} at {at:.1f} rad/s over {low:.1f}–{high:.1f} rad/s (required ≥ "
-                  f"{REQUIRED_LOG_DEC})")
+        if self.onset_speed is None:
+            onset = "no onset of instability in the range"
+        elif self.whirl_frequency_ratio is None:
+            onset = (f"unstable from {self.onset_speed:.2f} rad/s, the lowest speed checked (a mode at "
+                     f"{self.onset_frequency:.1f} rad/s)")
+        else:
+            onset = (f"onset of instability at {self.onset_speed:.2f} rad/s (whirl frequency ratio "
+                     f"{self.whirl_frequency_ratio:.3f})")
+        k = int(np.argmin(np.abs(self.speeds - at)))
+        mode = f"the mode at {self.frequency[k]:.1f} rad/s"
+        if self.frequency[k] > self.speeds[-1]:
+            mode += ", above every speed checked"
+        frozen = (f"least log dec {least:.4f} at {at:.1f} rad/s ({mode}) over {low:.1f}–{high:.1f} rad/s "
+                  f"(required ≥ {REQUIRED_LOG_DEC})")
         if self.parametric is None:
             return f"API 684 Level I style: {frozen}: {self.verdict}; {onset}"
         return (f"API 684 Level I style: {self.verdict}; the frozen (unmodulated) eigenvalues: {frozen}, {onset}; "
@@ -136,6 +151,10 @@ def stability_threshold(model, speeds, n_modes: int = 8,
     modulated bearings :func:`antiresonance.analysis.periodic.range_stability.modulated_stability_threshold`
     adds the Floquet verdict over the same range."""
     speeds = np.asarray(speeds, dtype=float)
+    if operating is not None:  # the verdict is for the operating range: check it there, whatever the grid
+        low, high = operating
+        if speeds[0] > low or speeds[-1] < high or np.count_nonzero((speeds >= low) & (speeds <= high)) < 2:
+            speeds = np.union1d(speeds, np.linspace(low, high, OPERATING_GRID))
     values = np.array([least_damped(model, float(s), n_modes) for s in speeds])
     delta, frequency = values[:, 0], values[:, 1]
     unstable = delta < -DELTA_FLOOR

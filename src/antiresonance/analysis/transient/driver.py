@@ -62,6 +62,8 @@ WHIRL_BLOCKS = 6  # blocks of uninterrupted growth that make a growing motion
 STEADY_FLOOR = 0.05  # fraction of a station's largest steady amplitude below which its steady response is floored
 CHECK_REVOLUTIONS = 200  # at most this many revolutions between two checks for a growing motion
 RING_SAMPLES_PER_PERIOD = 8  # samples of the ring per period of the fastest forcing
+FREE_FLOOR = 0.01  # a spectral peak outside the forced bands below this fraction of the largest is no free motion
+GROWTH_BLOCKS = 8  # most blocks of the samples whose amplitudes at the whirl frequency give its growth rate
 CONFIRM_SPACING = 0.02  # a suspicion within this fraction of a checked speed takes that Floquet check's answer
 VERDICTS = ("stable", "unstable", "amplitude limit", "numerical")
 
@@ -275,15 +277,31 @@ def _parametric(stepper, excitation, runup: RunUp, recorder, whirl: dict, checks
     return None if check["max_real_per_s"] < 0 else {**whirl, **check}
 
 
-def measured_whirl(recorder, steps: int, station: int, t_begin: float) -> tuple[float, float]:
-    r"""(frequency ω in rad/s, growth rate σ in 1/s) of the dominant motion w = y + iz at ``station`` in the
-    ring's samples after ``t_begin`` (at least the last 256, at most the last 2048).
+def forced_frequencies(runup: RunUp, excitation, t: np.ndarray) -> np.ndarray:
+    r"""(k, F) frequencies (rad/s, signed as a whirl of w = y + iz) at the times ``t`` (s from the run's start)
+    of the forced response's components: the unbalance's :math:`\pm\Omega(t)` (forward and backward: an
+    anisotropic rotor's orbit is an ellipse) and with modulated bearings its sidebands
+    :math:`\pm(\Omega(t) + h\Omega_{ex})`, h = ±1 … ±H (H the excitation's ``harmonics``)."""
+    speed = runup.speed_start + runup.acceleration * t
+    orders = range(-excitation.harmonics, excitation.harmonics + 1) if excitation.active else (0,)
+    columns = [speed + h * excitation.omega_ex for h in orders]
+    return np.stack(columns + [-c for c in columns], axis=1)
+
+
+def measured_whirl(recorder, steps: int, station: int, t_begin: float, forced=None) -> tuple[float, float]:
+    r"""(frequency ω in rad/s, growth rate σ in 1/s) of the dominant free motion w = y + iz at ``station`` in
+    the ring's samples after ``t_begin`` (at least the last 256, at most the last 2048).
 
     A first σ₀ from the one-pole fit :math:`\mu = \sum w_{k+1}\bar w_k / \sum |w_k|^2`, σ₀ = ln|μ|/Δt; ω: the
     largest spectral peak of :math:`w e^{-\sigma_0 t}` (Hann window, 8× zero padding, parabolic refinement),
-    positive for a forward whirl; σ: the least-squares slope of :math:`\ln|\langle w e^{-i\omega t}\rangle|`
-    over blocks of one period 2π/|ω|, the growth of that component alone (σ₀ when fewer than three periods
-    are in the samples)."""
+    positive for a forward whirl, *outside the bands swept by the forced response* (``forced``: a function of
+    the sample times, :func:`forced_frequencies`, each band widened by three resolutions 2π/T of the samples'
+    span T) unless nothing but the forced response is there (its peaks under :data:`FREE_FLOOR` of the largest):
+    a growing whirl shares the samples with the unbalance response, and the largest peak can be the latter's (a
+    whip at 0.42 × the running speed was reported at 0.96 ×, issue 21).  σ: the least-squares slope of the log
+    of that component's amplitude in successive blocks of the samples (a Hann-windowed transform at ω each, which
+    the forced response's other frequencies do not leak into; blocks of at least three periods, at most
+    :data:`GROWTH_BLOCKS`), σ₀ when fewer than three blocks fit."""
     samples = ring_samples(recorder, steps)
     if samples.shape[0] < 16:
         return math.nan, math.nan
@@ -296,20 +314,32 @@ def measured_whirl(recorder, steps: int, station: int, t_begin: float) -> tuple[
     level = w * np.exp(-(sigma0 if math.isfinite(sigma0) else 0.0) * t)
     size = 8 * w.size
     spectrum = np.abs(np.fft.fft((level - level.mean()) * np.hanning(w.size), size))
+    bins = 2 * math.pi * np.fft.fftfreq(size, dt)
     k = int(np.argmax(spectrum))
+    if forced is not None:
+        bands = forced(samples[-keep:, 0])
+        margin = 3 * 2 * math.pi / max(float(np.ptp(t)), dt)
+        inside = np.any((bins[:, None] >= bands.min(axis=0) - margin) & (bins[:, None] <= bands.max(axis=0) + margin),
+                        axis=1)
+        free = np.where(inside, 0.0, spectrum)
+        if free.max() >= FREE_FLOOR * spectrum[k]:
+            k = int(np.argmax(free))
     a, b, c = spectrum[k - 1], spectrum[k], spectrum[(k + 1) % size]
     offset = 0.5 * (a - c) / (a - 2 * b + c) if a - 2 * b + c != 0 else 0.0
-    omega = float(2 * math.pi * (np.fft.fftfreq(size, dt)[k] + offset / (size * dt)))
-    period = max(1, round(2 * math.pi / max(abs(omega), 1e-300) / dt))
-    count = w.size // period
+    omega = float(bins[k] + 2 * math.pi * offset / (size * dt))
+    period = 2 * math.pi / max(abs(omega), 1e-300)
+    count = min(GROWTH_BLOCKS, int(np.ptp(t) / (3 * period)))
     if count < 3:
         return omega, sigma0
-    part = (w * np.exp(-1j * omega * t))[w.size - count * period:].reshape(count, period)
-    amplitude = np.abs(part.mean(axis=1))
-    centre = t[w.size - count * period:].reshape(count, period).mean(axis=1)
-    if np.any(amplitude <= 0):
+    edges = np.linspace(0, w.size, count + 1).astype(int)
+    centres, amplitudes = [], []
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        window = np.hanning(hi - lo)
+        amplitudes.append(abs(np.sum(window * w[lo:hi] * np.exp(-1j * omega * t[lo:hi]))) / np.sum(window))
+        centres.append(t[lo:hi].mean())
+    if min(amplitudes) <= 0:
         return omega, sigma0
-    return omega, float(np.polyfit(centre, np.log(amplitude), 1)[0])
+    return omega, float(np.polyfit(centres, np.log(amplitudes), 1)[0])
 
 
 def _finite(value: float) -> float | None:
@@ -336,7 +366,8 @@ def _verdict(stepper, excitation, runup, recorder, steps, steady, times, envelop
         base, t_base = scale, (times[last - 1] if last > 0 else 0.0)
     t_last = times[last] if last >= 0 else 0.0
     factor = series[last] / base if last >= 0 and base > 0 else math.inf
-    frequency, rate = measured_whirl(recorder, steps, station, t_base)
+    frequency, rate = measured_whirl(recorder, steps, station, t_base,
+                                     lambda t: forced_frequencies(runup, excitation, t))
     if not math.isfinite(rate):
         span = t_last - t_base
         rate = math.log(factor) / span if span > 0 and 0 < factor < math.inf else math.inf
