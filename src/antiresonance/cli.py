@@ -22,8 +22,26 @@ PREFIX = "antiresonance: error: "
 WARNING = "antiresonance: warning: "
 
 
+class Once(argparse.Action):
+    """An option that takes a value and may be given once: a second ``--speeds`` is an error, not the last one
+    silently winning (``--set``, which adds, is the one option given many times)."""
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        given = namespace.__dict__.setdefault("_given", set())
+        if self.dest in given:
+            parser.error(f"{option_string} given twice: give it once")
+        given.add(self.dest)
+        setattr(namespace, self.dest, values)
+
+
 class OneLineParser(argparse.ArgumentParser):
-    """An argument parser whose errors are one line, ``antiresonance: error: …``, and exit status 2."""
+    """An argument parser whose errors are one line, ``antiresonance: error: …``, and exit status 2; every
+    option that takes a value may be given once (:class:`Once`)."""
+
+    def add_argument(self, *names, **options):
+        if names and names[0].startswith("-") and options.get("action", "store") == "store":
+            options["action"] = Once
+        return super().add_argument(*names, **options)
 
     def error(self, message: str):
         sys.stderr.write(f"{PREFIX}{message} (see {self.prog} --help)\n")

@@ -1,7 +1,8 @@
 """Units at the boundary.  Inside the package every quantity is SI: rad/s for speeds, m, kg, N/m, N·s/m.
 
 Convention for model files and the command line: a bare number is SI (rad/s for a speed); a string may carry
-a unit, parsed by pint: ``"50 mm"``, ``"211 GPa"``, ``"0.03 Pa*s"``, ``"26 kN"``, ``"7200 rpm"`` or ``"1.2 Hz"``
+a unit (a decimal number and a unit expression, parsed, never evaluated: :func:`quantity`), converted by
+pint: ``"50 mm"``, ``"211 GPa"``, ``"0.03 Pa*s"``, ``"26 kN"``, ``"7200 rpm"`` or ``"1.2 Hz"``
 (revolutions per second).
 """
 
@@ -9,6 +10,7 @@ from __future__ import annotations
 
 import functools
 import math
+import re
 
 from .errors import InputError
 
@@ -25,17 +27,40 @@ def registry():
     return pint.UnitRegistry()
 
 
-def _parsed(text: str, key: str, value: object, unit: str):
-    import tokenize
+NUMBER = re.compile(r"\s*([+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*", re.S)
+UNIT_TOKEN = re.compile(r"\s*(?:[A-Za-zµμΩ°%]+(?:\s*(?:\*\*|\^)\s*[+-]?[1-4])?|[*/·()])")
+MAX_UNIT = 40  # characters of a unit expression
 
+
+def _parsed(text: str, key: str, value: object, unit: str):
+    """(number, pint unit or None) of a quantity string: a decimal number, then at most a unit expression of
+    unit names, ``*``, ``/``, ``·``, parentheses and small integer powers (``**2``, ``^-1``).  The text is parsed,
+    never evaluated: ``"9**9**9 kg"``, ``"1/0 kg"`` or ``"10**400 kg"`` are no quantity (pint would compute
+    them), and a number must be finite."""
     import pint
 
+    def refused():
+        return InputError(key, value, f"must be a number in {unit} or a quantity like "
+                                      f"{EXAMPLES.get(unit, repr('1 ' + unit))}")
+
+    match = NUMBER.fullmatch(text)
+    if match is None:
+        raise refused()
+    number, written = float(match.group(1)), match.group(2)
+    if not math.isfinite(number):
+        raise InputError(key, value, "must be finite (a number within ±1.8e308)")
+    if not written:
+        return number, None
+    position = 0
+    while position < len(written):
+        token = UNIT_TOKEN.match(written, position)
+        if token is None or token.end() == position or len(written) > MAX_UNIT:
+            raise refused()
+        position = token.end()
     try:
-        return registry().Quantity(text.strip())
-    except (pint.errors.PintError, ValueError, TypeError, AttributeError, AssertionError, SyntaxError,
-            tokenize.TokenError):
-        raise InputError(key, value, f"must be a number in {unit} or a quantity like "
-                                     f"{EXAMPLES.get(unit, repr('1 ' + unit))}") from None
+        return number, registry().parse_units(written.replace("·", "*").replace("^", "**"))
+    except (pint.errors.PintError, ValueError, TypeError, AttributeError, AssertionError, SyntaxError):
+        raise refused() from None
 
 
 def quantity(value: object, unit: str, key: str) -> float:
@@ -47,13 +72,17 @@ def quantity(value: object, unit: str, key: str) -> float:
         return float(value)
     if not isinstance(value, str):
         raise InputError(key, value, f"must be a number in {unit} or a quantity like {EXAMPLES.get(unit, unit)}")
-    parsed = _parsed(value, key, value, unit)
-    if not hasattr(parsed, "units") or parsed.dimensionless and not registry().Quantity(unit).dimensionless:
-        return float(getattr(parsed, "magnitude", parsed))  # a bare number in a string: SI
+    number, written = _parsed(value, key, value, unit)
+    if written is None:  # a bare number in a string: SI
+        return number
     try:
-        return float(parsed.to(unit).magnitude)
-    except Exception:  # pint's DimensionalityError and friends
-        raise InputError(key, value, f"has units of {parsed.units:~}, not of {unit}") from None
+        converted = float(registry().Quantity(number, written).to(unit).magnitude)
+    except Exception:  # pint's DimensionalityError and friends: "240 rad" is no speed, "5000 %" no mass
+        raise InputError(key, value, f"has units of {written:~}, not of {unit} (its dimension is "
+                                     f"{written.dimensionality})") from None
+    if not math.isfinite(converted):
+        raise InputError(key, value, f"is not finite in {unit}")
+    return converted
 
 
 def speed(value: object, key: str = "speed") -> float:
@@ -68,13 +97,13 @@ def speed(value: object, key: str = "speed") -> float:
 def _speed(value: object, key: str) -> float:
     if isinstance(value, str):
         try:
-            parsed = _parsed(value, key, value, "rad/s")
+            number, written = _parsed(value, key, value, "rad/s")
         except InputError:
-            parsed = _parsed(value.lower(), key, value, "rad/s")  # "RPM", "HZ" as the old parser read them
+            number, written = _parsed(value.lower(), key, value, "rad/s")  # "RPM", "HZ" as the old parser read
             value = value.lower()
-        if hasattr(parsed, "units") and "hertz" in str(parsed.units):
+        if written is not None and "hertz" in str(written):
             try:
-                return float(parsed.to("Hz").magnitude) * 2.0 * math.pi
+                return float(registry().Quantity(number, written).to("Hz").magnitude) * 2.0 * math.pi
             except Exception:
                 raise InputError(key, value, "expected a speed like '7200 rpm', '754 rad/s' or '120 Hz'") from None
     try:

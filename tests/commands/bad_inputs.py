@@ -350,9 +350,22 @@ for argv in (["runup", "{J}", "--no-progress", "--set", "solver.step=1e-12"],
     key = next((a.split("=")[0] for a in argv if "=" in a), "--speeds" if "--speeds" in argv else "divisions")
     _add("resource guard", key, *argv)
 
+# --- issue 21: quantities parsed, never evaluated; dimensionless units for dimensioned keys; repeats -------------
+for value in ('"9**9**9 kg"', '"1/0 kg"', '"10**400 kg"', '"1e400 kg"', '"5000 %"', '"2*3 kg"', '"(1+1) kg"',
+              '"1e308 Gg"', '"kg"', '"5 kg kg kg kg kg kg kg kg kg kg kg kg kg kg"'):
+    _add("quantity string", "rotor.disc_mass", "modes", "{J}", "--set", f"rotor.disc_mass={value}")
+for value in ('"240 rad"', '"240 %"', '"9**9 rpm"', '"1e999 rpm"'):
+    _add("quantity string", "rotor.omega0", "modes", "{J}", "--set", f"rotor.omega0={value}")
+for command in (["stability", "{J}", "--speeds", "0:10:3", "--speeds", "0:20:3"],
+                ["response", "{J}", "--operating-range", "1:2", "--operating-range", "3:4"],
+                ["runup", "{J}", "--history", "0.1", "--history", "0.2"],
+                ["modes", "{J}", "--out", "{NEW}.nc", "--out", "{NEW}2.nc"]):
+    _add("option given twice", next(a for a in command if a.startswith("--")), *command)
+
 # --- files: model path, outputs -------------------------------------------------------------------------------
 for path, key in (("{DIR}", "model file"), ("{BIN}", "model file"), ("{NEW}.toml", "model file"),
-                  ("{EMPTY}", "model.type"), ("{GARBAGE_TOML}", "model file"), ("{FILE}/x.toml", "model file")):
+                  ("{EMPTY}", "model.type"), ("{GARBAGE_TOML}", "model file"), ("{FILE}/x.toml", "model file"),
+                  ("/dev/zero", "model file"), ("{FIFO}", "model file"), ("{DEEP}", "model file")):
     _add("file", key, "modes", path)
     _add("file", key, "bearing", path, "--no-progress")
 for command in (["modes", "{J}"], ["response", "{J}", "--speeds", "0:600:11"]):
@@ -383,6 +396,11 @@ def fixtures(directory: Path) -> dict[str, str]:
     (directory / "empty.toml").write_text("")
     paths["EMPTY"] = str(directory / "empty.toml")
     (directory / "garbage.toml").write_text("[model\ntype = \n")
+    if not (directory / "fifo.toml").exists():  # a FIFO nobody writes: reading it would block for ever
+        os.mkfifo(directory / "fifo.toml")
+    paths["FIFO"] = str(directory / "fifo.toml")
+    (directory / "deep.toml").write_text("a = " + "[" * 5000 + "]" * 5000 + "\n")  # RecursionError in tomllib
+    paths["DEEP"] = str(directory / "deep.toml")
     paths["GARBAGE_TOML"] = str(directory / "garbage.toml")
     (directory / "empty.nc").write_bytes(b"")
     paths["EMPTY_NC"] = str(directory / "empty.nc")

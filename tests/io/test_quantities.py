@@ -84,3 +84,15 @@ def test_implausible_clearance_ratio_warns_and_plausible_files_are_quiet():
         load_model(TURBINE)
         load_model(EXAMPLE)
         load_bearing_file(TABLE2_1)
+
+
+@pytest.mark.parametrize("text, unit, fragment", [
+    ("9**9**9 kg", "kg", "quantity like"), ("1/0 kg", "kg", "quantity like"), ("10**400 kg", "kg", "quantity like"),
+    ("2*3 kg", "kg", "quantity like"), ("1e400 kg", "kg", "must be finite"), ("1e308 GPa", "Pa", "not finite"),
+    ("5000 %", "kg", "units of %, not of kg"), ("240 rad", "rad/s", "not of rad/s"), ("kg", "kg", "quantity like")])
+def test_quantity_strings_are_parsed_never_evaluated(text, unit, fragment):
+    """Issue 21: a quantity is a decimal number and a unit expression; pint evaluated the whole string, so
+    '9**9**9 kg' hung, '1/0 kg' and '10**400 kg' raised, and a dimensionless '5000 %' became a mass of 50 kg."""
+    with pytest.raises(InputError) as error:
+        quantity(text, unit, "rotor.disc_mass")
+    assert fragment in error.value.allowed

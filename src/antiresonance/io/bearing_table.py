@@ -8,6 +8,7 @@ from pathlib import Path
 from ..bearings.speed_table import SpeedTable
 from ..errors import InputError
 from .results import with_provenance, write_netcdf, write_text
+from .toml_input import read_input
 
 SUFFIXES = (".nc", ".csv")
 
@@ -22,11 +23,11 @@ def read_bearing_table(path: str | Path, extrapolate: str = "error", key: str = 
     """The table in ``path`` (NetCDF or CSV by its suffix); errors name ``key``."""
     path = Path(path)
     suffix = _suffix(path, key)
-    if not path.is_file():
-        raise InputError(key, str(path), "file not found")
+    if suffix != ".csv" and not path.is_file():  # a CSV is checked by read_input, a NetCDF here
+        raise InputError(key, str(path), "file not found or not a regular file")
     try:
         if suffix == ".csv":
-            return SpeedTable.from_csv(path.read_text(encoding="utf-8"), extrapolate)
+            return SpeedTable.from_csv(read_input(path, key).decode("utf-8"), extrapolate)
         import xarray as xr
 
         with xr.open_dataset(path, engine="netcdf4") as dataset:

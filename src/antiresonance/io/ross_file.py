@@ -44,6 +44,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..models.shaft_line import ShaftLine
+from .toml_input import read_input
 
 ELEMENT_TYPES = ("ShaftElement", "DiskElement", "BearingElement")
 BEARING_KEYS = ("kyy", "kyz", "kzy", "kzz", "cyy", "cyz", "czy", "czz")  # our row order after the speed
@@ -53,8 +54,8 @@ HOLD = "hold"  # a converted speed table holds its end values outside its speeds
 def read_ross_file(path: str | Path) -> dict:
     """The parsed TOML of a ROSS rotor file, or :class:`InputError` naming the file."""
     try:
-        data = tomllib.loads(Path(path).read_text())
-    except (OSError, UnicodeDecodeError, tomllib.TOMLDecodeError) as error:
+        data = tomllib.loads(read_input(path, "ross_file").decode("utf-8"))
+    except (UnicodeDecodeError, tomllib.TOMLDecodeError, RecursionError) as error:
         raise InputError("ross_file", str(path), f"must be a readable TOML file written by ROSS ({error})") from None
     if "ross_version" not in data:
         raise InputError("ross_file", str(path), "has no ross_version: not a file written by ROSS's Rotor.save")

@@ -27,21 +27,44 @@ PART = re.compile(r"^([A-Za-z_][A-Za-z0-9_-]*)((?:\[\d+\])*)$")
 EXAMPLE = "e.g. excitation.eps=0.8 or segment[3].outer_diameter=0.41"
 
 
-def read_toml(path: str | Path) -> dict:
+MAX_INPUT_BYTES = 64 * 2**20  # an input file larger than this is no model, bearing or table file
+
+
+def read_input(path: str | Path, what: str) -> bytes:
+    """The bytes of the input file ``path`` (``what`` names it in errors): a regular file of at most
+    :data:`MAX_INPUT_BYTES`, checked before it is opened (a FIFO would block, ``/dev/zero`` never ends)."""
+    import stat
+
     path = Path(path)
     try:
-        with path.open("rb") as handle:
-            return tomllib.load(handle)
+        info = path.stat()
     except FileNotFoundError:
-        raise InputError("model file", str(path), "file not found") from None
-    except IsADirectoryError:
-        raise InputError("model file", str(path), "is a directory: give a TOML file") from None
+        raise InputError(what, str(path), "file not found") from None
     except OSError as error:
-        raise InputError("model file", str(path), f"cannot be read: {error.strerror or error}") from None
+        raise InputError(what, str(path), f"cannot be read: {error.strerror or error}") from None
+    if stat.S_ISDIR(info.st_mode):
+        raise InputError(what, str(path), "is a directory: give a file") from None
+    if not stat.S_ISREG(info.st_mode):
+        raise InputError(what, str(path), "is not a regular file (a device, FIFO or socket): give a file")
+    if info.st_size > MAX_INPUT_BYTES:
+        raise InputError(what, str(path), f"is {info.st_size / 2**20:.0f} MiB: larger than any input file "
+                                          f"({MAX_INPUT_BYTES // 2**20} MiB at most)")
+    try:
+        return path.read_bytes()
+    except OSError as error:
+        raise InputError(what, str(path), f"cannot be read: {error.strerror or error}") from None
+
+
+def read_toml(path: str | Path, what: str = "model file") -> dict:
+    data = read_input(path, what)
+    try:
+        return tomllib.loads(data.decode("utf-8"))
     except UnicodeDecodeError as error:
-        raise InputError("model file", str(path), f"not UTF-8 text (byte {error.start}): give a TOML file") from None
+        raise InputError(what, str(path), f"not UTF-8 text (byte {error.start}): give a TOML file") from None
     except tomllib.TOMLDecodeError as error:
-        raise InputError("model file", str(path), f"not valid TOML: {error}") from None
+        raise InputError(what, str(path), f"not valid TOML: {error}") from None
+    except RecursionError:
+        raise InputError(what, str(path), "nests tables or arrays too deeply to be a model file") from None
 
 
 def parse_override(text: str) -> tuple[list[str | int], Any]:
