@@ -333,6 +333,8 @@ for argv, key in ((["--divisions", "0"], "--divisions"), (["--acceleration", "na
                   (["--out", "{DIR}"], "--out")):
     _add("option value", key, "convert", "{J}", *(["--out", "{NEW}.toml"] if "--out" not in argv else []), *argv)
 _add("option value", "--jsn", "modes", "{J}", "--jsn")
+for count in ("0", "-3", "x"):
+    _add("option value", "--count", "modes", "{J}", "--count", count)
 
 # --- resource guards (work and memory estimated before work starts) ----------------------------------------
 for argv in (["runup", "{J}", "--no-progress", "--set", "solver.step=1e-12"],

@@ -65,3 +65,11 @@ def test_bad_input_exits_2_naming_the_key(capsys, argv, key):
     assert main([argv[0], str(EXAMPLE), *argv[1:]]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and key in err[0]
+
+
+def test_modes_count_limits_the_eigenvalues_listed(capsys):
+    """Issue 21 item 8: ``modes --count N`` lists the lowest N (the turbine has 488)."""
+    data = run_json(capsys, ["modes", str(ROOT / "examples" / "turbine.toml"), "--count", "6"])
+    assert len(data["eigenvalues"]) == 6 and data["eigenvalues_total"] == 488
+    frequencies = [row["frequency_rad_s"] for row in data["eigenvalues"]]
+    assert frequencies == sorted(frequencies)

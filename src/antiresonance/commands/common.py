@@ -99,9 +99,29 @@ def progress_bar(description: str, enabled: bool = True):
         yield lambda fraction: bar.update(task, completed=fraction)
 
 
+def distinct_peaks(peaks: list[dict], window: float = 0.2) -> list[dict]:
+    """``peaks`` with each maximum once: the windows (±``window``) of close critical speeds overlap, so one
+    maximum of a curve is found near each of them, inside one window and at the edge of the others.  A row at a
+    window's edge (no local maximum there) is left out when the same dof has a true maximum within ``window``
+    of it; of rows at the same (dof, speed) the one labelled with the nearest critical speed is kept."""
+    interior = [row for row in peaks if row.get("interior", True)]
+    kept = [row for row in peaks if row.get("interior", True) or not any(
+        other["dof"] == row["dof"] and abs(other["speed_rad_s"] - row["speed_rad_s"]) <= window * row["speed_rad_s"]
+        for other in interior)]
+    best: dict[tuple[str, float], tuple[float, dict]] = {}
+    for row in kept:
+        key = (row["dof"], round(row["speed_rad_s"], 9))
+        distance = abs(row.get("near_speed_rad_s", row["speed_rad_s"]) - row["speed_rad_s"])
+        if key not in best or distance < best[key][0]:
+            best[key] = (distance, row)
+    return [row for row in kept if best[(row["dof"], round(row["speed_rad_s"], 9))][1] is row]
+
+
 def peak_table(peaks: list[dict]) -> str:
-    """Plain-text table of peaks (µm, rad/s, rpm)."""
+    """Plain-text table of peaks (µm, rad/s, rpm), each (dof, speed) once (:func:`distinct_peaks`)."""
     from ..units import to_rpm
+
+    peaks = distinct_peaks(peaks)
 
     dof = max([12, *(len(p["dof"]) + 2 for p in peaks)])  # columns as wide as their longest name
     near = max([12, *(len(p["near"]) + 2 for p in peaks)])

@@ -9,24 +9,34 @@ def register(subparsers) -> None:
     parser = subparsers.add_parser("modes", help="eigenvalues and anti-resonance candidate frequencies")
     add_model_arguments(parser)
     parser.add_argument("--figure", metavar="FILE.png", help="write the mode shapes with the whirl orbits")
+    parser.add_argument("--count", type=int, metavar="N",
+                        help="list only the lowest N eigenvalues (by |Im λ|; default all) in the table and the JSON")
     parser.set_defaults(handler=run)
 
 
 def run(args) -> int:
     from ..analysis.linear.modes import modes
+    from ..errors import InputError
 
+    if args.count is not None and args.count < 1:
+        raise InputError("--count", args.count, "must be an integer ≥ 1 (the number of eigenvalues listed)")
     spec = load(args)
     result = modes(spec.model.system())
+    summary = result.to_dict()
+    listed = summary["eigenvalues"][:args.count]
     lines = [f"{'#':>3}{'Re λ 1/s':>14}{'Im λ rad/s':>14}{'ζ':>9}  dominant"]
-    for k, row in enumerate(result.to_dict()["eigenvalues"]):
+    for k, row in enumerate(listed):
         lines.append(f"{k:>3}{row['real']:>14.3f}{row['imag']:>14.3f}{row['damping_ratio']:>9.4f}  {row['dominant_dof']}")
+    if len(listed) < len(summary["eigenvalues"]):
+        lines.append(f"(the lowest {len(listed)} of {len(summary['eigenvalues'])} eigenvalues: --count)")
+        summary["eigenvalues"], summary["eigenvalues_total"] = listed, len(result.eigenvalues)
     lines.append("candidate Ω_ex (rad/s): " + ", ".join(
         f"(ω{c['mode_j']}{'-' if c['kind'] == 'difference' else '+'}ω{c['mode_i']})/{c['n']} = {c['omega_ex_rad_s']:.1f}"
         for c in result.candidates() if c["n"] == 1))
     if args.figure:
         write_modes_figure(result, spec, args.figure, f"mode shapes: {spec.source['model'].get('name', '')} "
                                                       f"({args.model})")
-    emit(args, result.to_dict(), result.to_xarray(), spec, "\n".join(lines), result.parameters)
+    emit(args, summary, result.to_xarray(), spec, "\n".join(lines), result.parameters)
     return 0
 
 
