@@ -214,7 +214,10 @@ def test_older_stores_with_other_settings_are_refused_naming_them(store, argumen
 
     path, _ = _legacy_copy(store, tmp_path)
     written = path.read_bytes()
-    assert main([*LEGACY_MAP, "--out", str(path), *arguments]) == 2
+    command = list(LEGACY_MAP)
+    if "--speed" in arguments:  # an option is given once: this case's speed replaces the map's
+        del command[command.index("--speed"):command.index("--speed") + 2]
+    assert main([*command, "--out", str(path), *arguments]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and err.startswith(f"antiresonance: error: --out = '{path}': holds a sweep "
                                                          "with other settings (")

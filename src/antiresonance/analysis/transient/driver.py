@@ -366,7 +366,9 @@ def _verdict(stepper, excitation, runup, recorder, steps, steady, times, envelop
         base, t_base = scale, (times[last - 1] if last > 0 else 0.0)
     t_last = times[last] if last >= 0 else 0.0
     factor = series[last] / base if last >= 0 and base > 0 else math.inf
-    frequency, rate = measured_whirl(recorder, steps, station, t_base,
+    # a growing motion is a free one: its whirl is looked for outside the forced response's bands; what reached
+    # a limit is described as it is (on a modulated rotor, often a forced sideband resonance)
+    frequency, rate = measured_whirl(recorder, steps, station, t_base, None if whirl is None else
                                      lambda t: forced_frequencies(runup, excitation, t))
     if not math.isfinite(rate):
         span = t_last - t_base
