@@ -50,6 +50,18 @@ def test_design_command(capsys, tmp_path):
     assert data["anti_resonance"]["rule"]["rule"] == "(ω3 - ω2)/1"
 
 
+def test_design_defaults_to_the_largest_peak_and_says_its_verdict_with_json(capsys):
+    """Issue 21 item 8: without --output the design scores the orbit of the station whose steady response peaks
+    highest near the design speed (the Jeffcott disc, not the first station in axial order), and ``--json``
+    keeps the human summary on stderr."""
+    code = main(["design", "examples/jeffcott.toml", "--speed", "critical1", "--omega-ex-range", "960:1920",
+                 "--eps-max", "0.8", "--grid", "7x1", "--json", "--no-progress", *SHORT])
+    captured = capsys.readouterr()
+    assert code in (0, 1) and json.loads(captured.out)["omega_ex_rad_s"] > 0
+    assert "output: disc_r, the largest steady response peak" in captured.err
+    assert "design at speed" in captured.err and "run-up: 1st-critical peak" in captured.err
+
+
 def test_design_stability_map(capsys, tmp_path):
     """--stability-map: the Floquet stability over (speed, Ω_ex) at the chosen ε as a figure and NetCDF; the
     Jeffcott rotor's matrices do not depend on speed, so every speed column is the same, and the row nearest

@@ -43,7 +43,8 @@ def register(subparsers) -> None:
     parser.add_argument("--operating-max", metavar="SPEED",
                         help="top of the operating range for the run-up check (default: the run-up end)")
     parser.add_argument("--grid", default="60x8", metavar="NxM", help="Ω_ex × ε grid of the search (default 60x8)")
-    parser.add_argument("--output", metavar="DOF", help="run-up output (default: first station's r)")
+    parser.add_argument("--output", metavar="DOF", help="run-up output (default: the orbit <station>_r of the "
+                                                        "station whose steady response peaks highest near --speed)")
     parser.add_argument("--stability-speeds", type=int, default=8, metavar="N",
                         help="uniform speeds of the Floquet stability check over the run-up range, besides the "
                              "combination-resonance speeds (default 8)")
@@ -134,7 +135,10 @@ def run(args) -> int:
         stderr(f"basis: {problem.n_modes} {args.basis} modes (doubling: " + ", ".join(
             f"{row['modes']}: {row['decay_rate_per_s']:.4g} 1/s" for row in basis["history"]) + ")")
     n_modes, mode = problem.n_modes, problem.mode
-    output = args.output or f"{system.stations[0].name}_r"
+    output = args.output or largest_peak_dof(spec.model, omega, spec.runup)
+    if args.output is None:
+        stderr(f"output: {output}, the largest steady response peak within ±{CRITICAL_WINDOW:.0%} of the design "
+               "speed (--output to change)")
     # 401 speeds over the run-up and 201 across the critical's window: a lightly damped critical is a few
     # rad/s wide, narrower than the coarse grid's step (on the Jeffcott rotor 6 rad/s missed 14 % of its peak)
     low_window, high_window = omega * (1 - CRITICAL_WINDOW), omega * (1 + CRITICAL_WINDOW)
@@ -181,7 +185,24 @@ def run(args) -> int:
         *check_lines(design),
     ]
     emit(args, design, design_map.to_xarray(), spec, "\n".join(lines), system.parameters)
+    if args.json:  # the verdict in words too: JSON on stdout, the human summary on stderr
+        stderr("\n".join(lines))
     return 0 if f["stable"] and r["stable"] and design["constraints_met"] else 1
+
+
+def largest_peak_dof(model, speed: float, runup) -> str:
+    """``<station>_r`` of the output station whose steady unbalance orbit (major semi-axis) peaks highest within
+    ±``CRITICAL_WINDOW`` of ``speed``: the critical being designed for, where it is largest (the design checks
+    score an orbit radius)."""
+    import numpy as np
+
+    from ..analysis.design.constraints import CRITICAL_WINDOW
+    from ..analysis.methods import steady_response
+
+    low = max(speed * (1 - CRITICAL_WINDOW), runup.speed_start, 1e-6)
+    high = max(low * (1 + 1e-9), speed * (1 + CRITICAL_WINDOW))
+    curves = steady_response(model, np.linspace(low, high, 201)).curves()
+    return max((dof for dof in curves if dof.endswith("_r")), key=lambda dof: float(np.max(curves[dof])))
 
 
 def _figure(path, design_map, scan, design, rules, omega0, target) -> None:
