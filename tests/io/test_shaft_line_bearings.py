@@ -75,14 +75,25 @@ def test_a_table_file_written_by_the_bearing_command_is_a_bearing(tmp_path):
     assert error.value.key == "bearing[0].table" and "file not found" in str(error.value)
 
 
-def test_outside_its_speed_range_a_table_is_an_error_naming_it_unless_held():
+def test_outside_its_speed_range_a_table_is_an_error_naming_it_when_an_analysis_asks_unless_held():
+    """Issue 21 item 9: a table that does not cover the [runup] section loads; the speeds an analysis uses are
+    checked (a speed by the table, a run-up's range by the model), so a stability sweep inside the table runs
+    while the run-up over the file's range is refused, naming the bearing and both ranges."""
+    from antiresonance.analysis.linear.stability import stability_threshold
+
     rows = [[200.0, *ROW[1:]], [500.0, *ROW[1:]]]
+    line = build(with_bearing(1, coefficients=rows, name="aft")).model  # the file's run: 100-600 rad/s
+    assert stability_threshold(line, np.linspace(250.0, 450.0, 3), 4).speeds.size == 3
     with pytest.raises(InputError) as error:
-        build(with_bearing(1, coefficients=rows, name="aft"))
-    assert error.value.key == "bearing[1].coefficients" and error.value.value == "aft"
+        line.system(50.0)
+    assert "[200, 500] rad/s of bearing 'aft'" in error.value.allowed
+    with pytest.raises(InputError) as error:
+        line.require_speeds(100.0, 600.0)
+    assert error.value.key == "bearing" and error.value.value == "aft"
     assert "[200, 500] rad/s" in error.value.allowed and "[100, 600] rad/s" in error.value.allowed
-    held = build(with_bearing(1, coefficients=rows, extrapolate="hold")).model.bearings[1]
-    np.testing.assert_array_equal(held.at(50.0)[0], np.array(ROW[1:5]).reshape(2, 2))
+    held = build(with_bearing(1, coefficients=rows, extrapolate="hold")).model
+    held.require_speeds(100.0, 600.0)
+    np.testing.assert_array_equal(held.bearings[1].at(50.0)[0], np.array(ROW[1:5]).reshape(2, 2))
 
 
 @pytest.mark.parametrize("bearing, key, fragment", [

@@ -29,8 +29,9 @@ Each ``[[bearing]]`` is exactly one of
 An inline geometry is a table with the keys of a bearing file's ``[bearing]`` section
 (``[bearing.geometry]``, ``geometry = "adjustable"``, ``diameter``, …, and ``[[bearing.geometry.pad]]``); it needs
 ``load``.  A geometry's table holds its lowest computed speed's coefficients below it (the film carries no load
-at rest) unless ``extrapolate = "error"``.  Every bearing's speed range must cover the run's speeds
-(``[runup]`` and ``rotor.nominal_speed``): else an error names the bearing and both ranges.
+at rest) unless ``extrapolate = "error"``.  A table's speed range must cover the speeds an analysis uses (the
+run-up's range for ``runup``, the swept speeds for ``stability``, the nominal speed for ``modes``): else an error
+names the bearing and both ranges, when that analysis asks (not when the file is loaded).
 
 ``[bearing.excitation]`` is this bearing's own pad motion: the keys of ``[excitation]``, those not given taken
 from the model's ``[excitation]`` (so ``eps = 0.0`` holds one bearing still).  Every moving bearing moves at the
@@ -156,19 +157,11 @@ def _source(item: dict, values: dict, path: str, base: Path,
     return source, table if table.name and not values["name"] else replace(table, name=name), clearance
 
 
-def _check_range(bearing, path: str, run: tuple[float, float], nominal: float) -> None:
-    low, high = bearing.speed_range
-    need_low, need_high = min(run[0], nominal), max(run[1], nominal)
-    if not (low <= need_low and need_high <= high):
-        first, last = getattr(bearing, "table_range", (low, high))
-        raise InputError(path, bearing.name, f"speed range [{first:g}, {last:g}] rad/s of the bearing does not "
-                                             f"cover the run's [{need_low:g}, {need_high:g}] rad/s; give "
-                                             f"extrapolate = 'hold' to hold its end values")
-
-
-def station_bearings(data: dict, base: Path, run: tuple[float, float], nominal: float) -> list[tuple]:
+def station_bearings(data: dict, base: Path, run: tuple[float, float]) -> list[tuple]:
     """(station, bearing, own excitation section or None, clearance or None) of each ``[[bearing]]`` of ``data``
-    (files relative to ``base``), checked against the run's speeds ``run`` = (start, end) and ``nominal`` (rad/s).  An own
+    (files relative to ``base``; a geometry's table computed over the run's speeds ``run`` = (start, end)).  Its
+    speed range is checked where speeds are used (a table refuses a speed outside it, a run-up its range:
+    :meth:`~antiresonance.models.shaft_line.ShaftLine.require_speeds`), not here.  An own
     excitation section is the bearing's ``[bearing.excitation]`` over the model's ``[excitation]``."""
     items = data.get("bearing") or []
     default = data.get("excitation") if isinstance(data.get("excitation"), dict) else {}
@@ -177,7 +170,6 @@ def station_bearings(data: dict, base: Path, run: tuple[float, float], nominal: 
         path = f"bearing[{k}]"
         values = check_section(item, BEARING, path)
         source, bearing, clearance = _source(item, values, path, base, run)
-        _check_range(bearing, f"{path}.{source}", run, nominal)
         out.append((values["station"], bearing, {**default, **item["excitation"]} if "excitation" in item else None,
                     clearance))
     return out

@@ -196,8 +196,7 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
         run = (runup.speed_start, runup.speed_end)
     bearings = tuple(under(f"bearing[{k}]", _station_bearing, station=station, bearing=bearing, own=own,
                            clearance=clearance)
-                     for k, (station, bearing, own, clearance) in enumerate(station_bearings(data, base, run,
-                                                                                              rotor["nominal_speed"])))
+                     for k, (station, bearing, own, clearance) in enumerate(station_bearings(data, base, run)))
     unbalances = [under(f"unbalance[{k}]", Unbalance, station=row["station"], magnitude=row["magnitude"],
                         phase=math.radians(row["phase_deg"]))
                   for k, row in enumerate(_rows(data, "unbalance"))]

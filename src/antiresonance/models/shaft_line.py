@@ -419,6 +419,19 @@ class ShaftLine:
     reference_speed = None
     speed_dependent = True  # gyroscopic moments Ω G and the bearing tables
 
+    def require_speeds(self, low: float, high: float, what: str = "the run") -> None:
+        """:class:`InputError` naming the first bearing whose coefficients are not defined over ``low``–``high``
+        rad/s (a table outside its speeds, unless it holds its end values): the analyses that sweep or integrate
+        over a speed range check the range they use (a single speed is checked by the bearing itself)."""
+        for station_bearing in self.bearings:
+            first, last = station_bearing.bearing.speed_range
+            if not (first <= low and high <= last):
+                table = getattr(station_bearing.bearing, "table_range", (first, last))
+                raise InputError("bearing", station_bearing.bearing.name or station_bearing.station,
+                                 f"speed range [{table[0]:g}, {table[1]:g}] rad/s of the bearing does not cover "
+                                 f"{what}'s [{low:g}, {high:g}] rad/s; give extrapolate = 'hold' to hold its end "
+                                 "values")
+
     def system(self, speed: float | None = None) -> RotorSystem:
         """The assembled :class:`RotorSystem` at ``speed`` rad/s (default ``nominal_speed``).
 

@@ -155,6 +155,7 @@ def ttmm_run_up(line: ShaftLine, excitation: Excitation, runup: RunUp, control: 
                 history_interval: float | None = None, progress=None, chunks: int = 100,
                 criticals=None) -> RunUpResult:
     """Integrate a run-up of ``line`` by TTMM (module docstring); ``criticals`` as :class:`TransferNewmark`."""
+    line.require_speeds(runup.speed_start, runup.speed_end)  # the compiled kernel would hold a table's ends
     stepper = TransferNewmark(line, None if criticals is None else tuple(criticals))
     return integrate(stepper, excitation, runup, control, history_interval=history_interval, progress=progress,
                      chunks=chunks)
