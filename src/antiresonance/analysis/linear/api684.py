@@ -39,6 +39,7 @@ HALF_POWER = 1.0 / math.sqrt(2.0)
 EXTENSION = 4.0  # a half-power point beyond the sweep is looked for down to N_c / 4 and up to 4 N_c
 EXTENSION_POINTS = 401
 MAX_REQUIRED = {True: 16.0, False: 26.0}  # the largest margin any AF requires, below / above the range, %
+OVERLAP = "another peak overlaps"  # why a half-power point is not found: the curve rises again first
 
 
 def required_separation_margin(amplification_factor: float | None, below: bool) -> float:
@@ -62,7 +63,7 @@ def _falls_to(speeds, values, target, evaluate, dof) -> tuple[float | None, str 
     to ``target``; (None, why) where they rise again first or never fall."""
     for j in range(speeds.size - 1):
         if values[j + 1] > values[j]:  # rising again before falling to the target: overlapping peaks
-            return None, "another peak overlaps"
+            return None, OVERLAP
         if values[j + 1] <= target:
             zoom = np.linspace(speeds[j], speeds[j + 1], ZOOM)
             fine = np.asarray(evaluate(np.sort(zoom))[dof])
@@ -85,16 +86,15 @@ def _half_power_side(speeds, values, peak, target, step, evaluate, dof) -> tuple
     away = np.flatnonzero(speeds > peak_speed) if step > 0 else np.flatnonzero(speeds < peak_speed)[::-1]
     found, why = _falls_to(np.concatenate([[peak_speed], speeds[away]]),
                            np.concatenate([[peak_amplitude], values[away]]), target, evaluate, dof)
-    if found is not None or why == "another peak overlaps":
+    if found is not None or why == OVERLAP:
         return found, why
     edge = speeds[away[-1]] if away.size else peak_speed
     limit = peak_speed * EXTENSION if step > 0 else peak_speed / EXTENSION
-    if (limit - edge) * step <= 0:
-        return None, f"{why} between {min(peak_speed, limit):.4g} and {max(peak_speed, limit):.4g} rad/s"
-    beyond = np.linspace(edge, limit, EXTENSION_POINTS)
-    found, why = _falls_to(beyond, np.asarray(evaluate(np.sort(beyond))[dof])[:: 1 if step > 0 else -1], target,
-                           evaluate, dof)
-    if found is None and why != "another peak overlaps":
+    if (limit - edge) * step > 0:  # the analytic response beyond the grid, up to the extension's limit
+        beyond = np.linspace(edge, limit, EXTENSION_POINTS)
+        found, why = _falls_to(beyond, np.asarray(evaluate(np.sort(beyond))[dof])[:: 1 if step > 0 else -1],
+                               target, evaluate, dof)
+    if found is None and why != OVERLAP:
         why = f"{why} between {min(peak_speed, limit):.4g} and {max(peak_speed, limit):.4g} rad/s"
     return found, why
 

@@ -40,11 +40,15 @@ class ModesResult:
     def damping_ratios(self) -> np.ndarray:
         return -self.eigenvalues.real / np.abs(self.eigenvalues)
 
-    def natural_frequencies(self) -> np.ndarray:
-        """Distinct damped natural frequencies of the oscillatory modes, ascending (rad/s)."""
+    def oscillatory(self) -> np.ndarray:
+        """The eigenvalues of the oscillatory modes, one of each pair (Im λ > 0), ascending in frequency, 1/s."""
         lam = self.eigenvalues
         upper = lam[(lam.imag > OSCILLATORY * np.abs(lam))]
-        return np.sort(upper.imag)
+        return upper[np.argsort(upper.imag)]
+
+    def natural_frequencies(self) -> np.ndarray:
+        """Distinct damped natural frequencies of the oscillatory modes, ascending (rad/s)."""
+        return self.oscillatory().imag
 
     def candidates(self, n_modes: int = 3, orders: tuple[int, ...] = (1, 2, 3)) -> list[dict]:
         """Candidate excitation frequencies (ω_j ∓ ω_i)/n for the lowest ``n_modes`` oscillatory modes.
@@ -52,9 +56,7 @@ class ModesResult:
         No difference candidate is offered for two modes closer than their half-power bandwidths (ω_j − ω_i ≤
         σ_i + σ_j, σ = −Re λ): they are one resonance (the y and z of a split pair), not two modes to couple,
         and (ω_j − ω_i)/n would be a quasi-static pad motion."""
-        lam = self.eigenvalues
-        upper = lam[(lam.imag > OSCILLATORY * np.abs(lam))]
-        upper = upper[np.argsort(upper.imag)][:n_modes]
+        upper = self.oscillatory()[:n_modes]
         omegas, decay = upper.imag, -upper.real
         rows = []
         for i in range(len(omegas)):
