@@ -169,12 +169,9 @@ def _api684(values: dict) -> str:
     return "\n".join(out + ([""] + notes if notes else [])) + "\n"
 
 
-# ROSS 2.3.0, 16 Euler-Bernoulli elements per 0.25 m, no shear: damped frequencies (rad/s) and log decs of the
-# tutorial rotor's lowest four lateral modes (benchmarks/ross_tutorial.py, recorded in
-# tests/validation/test_ross_tutorial.py).
-ROSS_TUTORIAL = {0.0: ([82.70944, 86.72001, 254.9713, 274.87291], [0.044104, 0.03243, 0.210464, 0.167229]),
-                 400.0: ([82.40937, 86.90861, 240.96929, 287.13723], [0.042411, 0.033947, 0.199971, 0.174284]),
-                 1200.0: ([80.48369, 87.92223, 197.40587, 319.65439], [0.035214, 0.039793, 0.183985, 0.164395])}
+# ROSS 2.3.0's damped frequencies (rad/s) and log decs of the tutorial rotor, as recorded for its validation test
+ROSS_TUTORIAL = ROOT / "tests" / "validation" / "data" / "ross23_tutorial_modes.json"
+ROSS_SPEEDS = (0.0, 400.0, 1200.0)  # the speeds quoted, lowest four lateral modes each
 
 
 def _ross_modes(values: dict) -> str:
@@ -184,7 +181,9 @@ def _ross_modes(values: dict) -> str:
         return ", ".join(f"{x:.{digits}f}" for x in numbers)
 
     out = ["| speed rad/s | ROSS ω_d (rad/s) modes 1-4 | ours | ROSS log dec 1-4 | ours |", "|---|---|---|---|---|"]
-    for speed, (frequencies, log_decs) in ROSS_TUTORIAL.items():
+    recorded = json.loads(ROSS_TUTORIAL.read_text())["speeds_rad_s"]
+    for speed in ROSS_SPEEDS:
+        frequencies, log_decs = (recorded[f"{speed:g}"][key][:4] for key in ("wd_rad_s", "log_dec"))
         k = speeds.index(speed)
         out.append(f"| {speed:.0f} | {joined(frequencies, 3)} | {joined([m['frequency_rad_s'][k] for m in modes], 3)} | "
                    f"{joined(log_decs, 4)} | {joined([m['log_dec'][k] for m in modes], 4)} |")

@@ -10,22 +10,18 @@ the same continuum as 1/N²; measured agreement: the first four modes within 1e-
 agrees within 1.5e-4 on the first four modes (measured 1.2e-4).
 """
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 from builders import ross_tutorial
 
 from antiresonance.analysis.linear.eigen import damped_modes
 
-ROSS = {
-    0.0: ([82.70944, 86.72001, 254.9713, 274.87291, 679.44268, 716.96124, 1036.58479],
-          [0.044104, 0.03243, 0.210464, 0.167229, 0.37107, 0.334944, 0.324073]),
-    400.0: ([82.40937, 86.90861, 240.96929, 287.13723, 588.72378, 802.21672, 1024.98518],
-            [0.042411, 0.033947, 0.199971, 0.174284, 0.297318, 0.399255, 0.299602]),
-    800.0: ([81.61661, 87.36355, 219.3662, 304.04278, 496.47824, 881.97723, 1000.75581],
-            [0.038919, 0.036921, 0.193228, 0.170876, 0.24605, 0.428416, 0.262229]),
-    1200.0: ([80.48369, 87.92223, 197.40587, 319.65439, 426.07844, 939.17802, 971.02698],
-             [0.035214, 0.039793, 0.183985, 0.164395, 0.2126, 0.435608, 0.225035]),
-}
+REFERENCE = Path(__file__).parent / "data" / "ross23_tutorial_modes.json"  # also quoted by docs/numbers.py
+ROSS = {float(speed): (row["wd_rad_s"], row["log_dec"])
+        for speed, row in json.loads(REFERENCE.read_text())["speeds_rad_s"].items()}
 
 
 @pytest.fixture(scope="module")
