@@ -1,5 +1,7 @@
 """The method table: each model type gets its run-up, steady response and critical speeds in one place."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import scipy.linalg
@@ -14,6 +16,7 @@ from antiresonance.analysis.methods import (
     merged,
     methods_of,
     model_run_up,
+    orbit_critical_speeds,
     steady_response,
 )
 from antiresonance.analysis.transient.runup import RunUp, run_up
@@ -88,3 +91,39 @@ def test_assembled_critical_speeds_of_a_fixed_system():
 @pytest.fixture
 def jeffcott(paper_spec):
     return paper_spec.model
+
+
+FLUID_FILM = Path(__file__).resolve().parents[2] / "examples" / "ross_tutorial_fluid_film.toml"
+
+
+def test_split_critical_is_one_orbit_peak_at_its_largest_member():
+    """Issue 21 item 8.  The ROSS tutorial rotor on plain bearings has a minor horizontal (z) peak at 109 rad/s
+    under the orbit peak of the 1st critical (111 rad/s, disc orbit 105 µm against 17 µm of z at 109 rad/s):
+    ``--speed critical1`` took the minor peak.  The orbit's critical is the member where the orbit is largest;
+    critical speeds of two distinct orbit peaks stay apart (the Jeffcott's two modes, 233 and 1576 rad/s)."""
+    from antiresonance.commands.options import resolve_speed
+    from antiresonance.io.model_file import load_model
+
+    line = load_model(FLUID_FILM).model
+    labelled = find_critical_speeds(line, 2)
+    assert [value for _, value in labelled] == pytest.approx([109.0, 111.0], abs=0.6)
+    (label, speed), = orbit_critical_speeds(line, 1)
+    assert speed == pytest.approx(111.0, abs=0.6) and "z critical 1" in label
+    assert resolve_speed("critical1", line, announce=lambda _: None) == speed
+    disc = steady_response(line, np.array([labelled[0][1], speed])).curves()["disk1_r"]
+    assert disc[1] > 3 * disc[0]  # the chosen speed is the disc's large orbit, not the minor peak
+
+
+def test_orbit_critical_speeds_keep_distinct_modes_apart(jeffcott):
+    assert [value for _, value in orbit_critical_speeds(jeffcott, 2)] == pytest.approx(
+        [value for _, value in find_critical_speeds(jeffcott, 2)])
+
+
+def test_more_critical_speeds_keep_the_lower_ones():
+    """Asking a shaft line for more critical speeds than its bearing tables' span holds swept from rest to far
+    beyond it on a coarser grid and lost the peaks inside the span (the ROSS tutorial rotor on plain bearings:
+    3 critical speeds started at 5730 rad/s, dropping 109 and 111 rad/s)."""
+    from antiresonance.io.model_file import load_model
+
+    line = load_model(FLUID_FILM).model
+    assert find_critical_speeds(line, 3)[:2] == find_critical_speeds(line, 2)

@@ -41,9 +41,11 @@ def browser():
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
+    """The Jeffcott rotor at ε = 0.3: its least log dec over 400-1000 rad/s is 0.069 (marginal), so the overall
+    verdict fails (exit 1) and the page is written all the same."""
     out = tmp_path_factory.mktemp("report")
-    assert main(["report", str(EXAMPLE), "--out", str(out), "--no-runup", "--no-progress",
-                 "--operating-range", "400:1000", "--set", "excitation.eps=0.3"]) == 0
+    assert main(["report", str(EXAMPLE), "--out", str(out), "--no-progress",
+                 "--operating-range", "400:1000", "--set", "excitation.eps=0.3"]) == 1
     return out
 
 
@@ -55,9 +57,43 @@ def test_report_files(report):
     assert "<script" not in page and "src=\"http" not in page  # self-contained
     for heading in ("Model", "Modes", "Campbell diagram and critical speeds", "API 684", "Stability",
                     "Unbalance response", "Anti-resonance design"):
-        assert f"<h2>{heading}" in page
+        assert re.search(f'<h2 id="[a-z0-9-]+">{heading}', page)
     data = json.loads((report / "report.json").read_text())
     assert data["api684"] and data["campbell"]["critical_speeds"]
+    assert {r["dof"][-2:] for r in data["api684"]} == {"_y", "_z", "_r"}  # rows per probe (issue 21 item 5)
+
+
+def test_verdict_block_links_every_check_to_its_section(report):
+    """Issue 21 item 7: the page opens with the overall verdict, one row per check, each linking to an existing
+    section; the API 684 table's passes do not hide the marginal stability."""
+    page = (report / "report.html").read_text()
+    data = json.loads((report / "report.json").read_text())
+    assert page.index('id="verdict"') < page.index("<h2 id=")
+    assert data["verdict"] == "fail"
+    checks = {r["check"]: r["verdict"] for r in data["verdicts"]}
+    assert checks == {"critical speeds and separation": "pass",
+                      "API 684 amplification factors and separation margins": "pass",
+                      "stability (API 684 Level I style)": "marginal", "clearance": "not assessed"}
+    ids = set(re.findall(r'<h2 id="([a-z0-9-]+)"', page))
+    links = re.findall(r'<a href="#([a-z0-9-]+)">', page)
+    assert len(links) == 4 and set(links) <= ids
+
+
+def test_design_section_has_the_checks_of_design(report):
+    """The design section: the point, Floquet before/after, the whole-range checks, harmonic balance before and
+    after, the stability map and the two verifying run-ups."""
+    design = json.loads((report / "report.json").read_text())["design"]
+    assert design["omega_ex_rad_s"] == pytest.approx(1338.24, abs=0.01) and design["eps"] == 0.3
+    assert design["output"] == "disc_r" and design["critical_speed_rad_s"] == pytest.approx(232.9, abs=0.1)
+    assert design["checks"]["stable_all_speeds"] is True
+    assert design["checks"]["critical_peak_m"] < design["checks"]["critical_peak_unmodulated_m"]
+    assert set(design["runups"]) == {"unmodulated", "at the point"} and 0 < design["runup_peak_reduction"] < 0.5
+    page = (report / "report.html").read_text()
+    section = page[page.index("Anti-resonance design"):]
+    assert section.count("<img") == 4  # Floquet, harmonic balance, stability map, run-ups
+    report_runup = json.loads((report / "report.json").read_text())["runup"]
+    assert design["runups"]["at the point"]["peaks"] == report_runup["peaks"]  # the report's run, reused
+    assert (report / "stability_map.nc").exists()
 
 
 def test_report_in_headless_chromium(report, tmp_path):

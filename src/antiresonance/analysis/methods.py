@@ -39,6 +39,10 @@ from .transient.runup import RunUpResult, run_up
 from .transient.ttmm import ttmm_run_up
 
 MERGE = 5e-3  # response peaks closer than this (relative) are one critical speed (y and z of a round rotor)
+DIP = 0.05  # consecutive critical speeds are one peak of the orbit unless it dips by more than this between them
+BETWEEN = 41  # speeds on which the orbit is evaluated between two consecutive critical speeds
+SPLIT = 0.2  # the two peaks of a split critical lie within 20 % of each other (the design's critical window)
+MINOR = 0.5  # a critical speed whose orbit is below half its neighbour's, under the same orbit peak, is minor
 RESOLUTION = 2.5e-3  # speed step of a critical-speed sweep beyond the bearing tables, relative to the lowest mode
 MAX_POINTS = 20001
 EXTENSIONS = 2
@@ -97,16 +101,19 @@ def shaft_line_critical_speeds(line: ShaftLine, count: int) -> list[tuple[str, f
     fewer (constant coefficients, a one-row table: a span of 0 rad/s), the sweep goes up to 1.5 times the
     2·count-th merged natural frequency at rest (y and z of each mode, and backward whirl, count apart),
     doubled at most :data:`EXTENSIONS` times until ``count`` peaks are found (modes the unbalance does not
-    excite have no peak), on a grid of :data:`RESOLUTION` of the lowest natural frequency."""
+    excite have no peak), on a grid of :data:`RESOLUTION` of the lowest natural frequency; the peaks found on
+    the tables' span are kept, the longer sweep adds those above it."""
     high = line.speed_range[1]
     rows = merged(line_critical_speeds(line, high)) if 0 < high < math.inf else []
     estimates = critical_speeds(line.system(0.0))
     if len(rows) >= count or estimates.size == 0:
         return rows[:count]
     top = max(1.5 * estimates[min(2 * count, estimates.size) - 1], high if high < math.inf else 0.0)
+    within = rows  # found on the tables' own span: a coarser, longer sweep must not lose them
     for _ in range(EXTENSIONS + 1):
         points = int(min(MAX_POINTS, max(801, math.ceil(top / (RESOLUTION * estimates[0])) + 1)))
-        rows = merged(line_critical_speeds(line, top, points))
+        beyond = [row for row in line_critical_speeds(line, top, points) if not within or row[1] > high]
+        rows = merged(within + beyond)
         if len(rows) >= count:
             break
         top *= 2
@@ -156,3 +163,43 @@ def station_response(model, speeds: np.ndarray) -> np.ndarray:
 def find_critical_speeds(model, count: int) -> list[tuple[str, float]]:
     """Up to ``count`` labelled critical speeds of ``model`` (rad/s), ascending, by its method."""
     return methods_of(model).critical_speeds(model, count)
+
+
+def orbit_critical_speeds(model, count: int) -> list[tuple[str, float]]:
+    r"""Up to ``count`` critical speeds as one peak of the orbit each: the ones a design is for.
+
+    :math:`R(\Omega)` is the largest major semi-axis of the steady unbalance orbit over the output stations.
+    Consecutive critical speeds of :func:`find_critical_speeds` within :data:`SPLIT` of each other are one
+    critical when R does not dip by more than :data:`DIP` below the smaller of its two values between them
+    (:data:`BETWEEN` speeds): the y and z
+    peaks of a split critical under one orbit peak, where the smaller one is often a minor peak of one
+    direction.  Each critical is the member where R is largest, labelled with every member's label.
+    Critical speeds farther apart, or with a dip between them, stay apart."""
+    labelled = find_critical_speeds(model, 2 * count)
+    if len(labelled) < 2:
+        return labelled[:count]
+    speeds = np.array([value for _, value in labelled])
+    grid = np.concatenate([np.linspace(a, b, BETWEEN) for a, b in zip(speeds[:-1], speeds[1:])])
+    orbit = _largest_orbit(model, grid).reshape(speeds.size - 1, BETWEEN)
+    at = np.append(orbit[:, 0], orbit[-1, -1])  # R at each critical speed
+    groups = [[0]]
+    for k in range(1, speeds.size):
+        low, high = sorted((at[k - 1], at[k]))
+        minor = (speeds[k] <= (1 + SPLIT) * speeds[k - 1] and low < MINOR * high
+                 and orbit[k - 1].min() >= (1 - DIP) * low)
+        if minor:
+            groups[-1].append(k)
+        else:
+            groups.append([k])
+    rows = []
+    for members in groups:
+        best = max(members, key=lambda k: at[k])
+        rows.append((" / ".join(labelled[k][0] for k in members), float(speeds[best])))
+    return rows[:count]
+
+
+def _largest_orbit(model, speeds: np.ndarray) -> np.ndarray:
+    """R(Ω) of :func:`orbit_critical_speeds` at ``speeds`` (rad/s), m."""
+    from .linear.response import station_amplitudes
+
+    return station_amplitudes(station_response(model, speeds))[0][..., 2].max(axis=-1)

@@ -1,15 +1,19 @@
 """``antiresonance report MODEL --out DIR``: a self-contained HTML design-review page plus its data.
 
 Runs, for one model file: modes at the nominal speed, the Campbell diagram and critical speeds, the steady
-unbalance response with the API 684 assessment, the stability over speed, a run-up (``--no-runup`` skips it),
-and, when ``[excitation]`` has ε > 0, the Floquet exponents of the modulated (anti-resonance) system at the
-first critical speed.  Writes ``DIR/report.html`` (figures inline as base64 PNG), ``DIR/report.json`` and one
-NetCDF file per analysis.
+unbalance response with the API 684 assessment per probe, the stability over speed, a run-up (``--no-runup``
+skips it), and, when ``[excitation]`` has ε > 0 or ``--design FILE.json`` names a saved design, the
+anti-resonance design section (:mod:`~antiresonance.commands.report_design`).  The page opens with the verdict
+block (:mod:`~antiresonance.commands.report_verdict`).  Writes ``DIR/report.html`` (figures inline as base64
+PNG), ``DIR/report.json`` (``verdict``, ``verdicts`` and one key per analysis) and one NetCDF file per analysis.
+Exit status 1 when the overall verdict is ``fail`` (the report is written all the same), as ``stability`` and
+``design`` do for theirs.
 """
 
 from __future__ import annotations
 
 from .common import add_model_arguments
+from .response import add_probes_argument
 from .speed_options import add_operating_argument, add_speeds_argument
 
 
@@ -20,9 +24,19 @@ def register(subparsers) -> None:
     add_speeds_argument(parser, "speed grid of the Campbell diagram and stability (default: the run-up range, "
                                 "40 speeds)")
     add_operating_argument(parser)
-    parser.add_argument("--no-runup", action="store_true", help="leave the run-up out (the longest analysis)")
+    add_probes_argument(parser)
+    parser.add_argument("--design", metavar="FILE.json", help="assess this saved design (the JSON of 'design "
+                                                             "--json') in the anti-resonance design section "
+                                                             "(default: the model's [excitation] when ε > 0)")
+    parser.add_argument("--no-runup", action="store_true", help="leave the run-ups out (the longest analyses; the "
+                                                                 "design section's verifying run-ups too)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(handler=run, out_directory=True)
+
+
+CAMPBELL, API, STABILITY = ("Campbell diagram and critical speeds", "API 684 unbalance-response assessment",
+                             "Stability")
+RESPONSE, RUNUP, DESIGN = "Unbalance response", "Run-up", "Anti-resonance design (modulated bearings)"
 
 
 def _modes_rows(result, count: int = 10):
@@ -43,18 +57,18 @@ def run(args) -> int:
 
     from ..analysis.linear.modes import modes
     from ..analysis.methods import model_run_up
-    from ..analysis.periodic.floquet import floquet
     from ..errors import InputError
     from ..io.results import with_provenance, write_json, write_netcdf, write_text
     from ..plots import report_page as html
     from ..plots.amplitude import envelope_with_time
     from ..plots.campbell import campbell_figure, stability_figure
-    from ..plots.floquet import floquet_figure
     from ..plots.mode_shapes import mode_shapes_figure
     from ..units import to_rpm
+    from . import report_verdict as verdicts
     from .common import load, progress_bar
     from .modes import station_positions
-    from .response import assess
+    from .report_design import design_point, design_section
+    from .response import assess, probes_of
     from .speed_options import operating_range, speed_grid, unit
 
     if not args.out:
@@ -64,13 +78,15 @@ def run(args) -> int:
         raise InputError("--out", args.out, "must be a directory (it is a file)")
     spec = load(args)
     name = spec.source["model"].get("name", "") or args.model
-    shown = unit(args)
+    shown = unit(args, spec)
     operating = operating_range(args, spec)
+    probes = probes_of(args, spec)
+    point, origin = design_point(args.design, spec.excitation)
     grid = speed_grid(args, spec, points=40)
     parameters = spec.model.system(float(grid[0])).parameters
     nominal = float(parameters.get("speed_rad_s", 0.0))
     steady_speeds = np.linspace(spec.runup.speed_start, spec.runup.speed_end, min(spec.response_points, 1201))
-    response, diagram, api, stability = assess(spec, steady_speeds, operating)
+    response, diagram, api, stability = assess(spec, steady_speeds, operating, probes)
     mode_result = modes(spec.model.system(nominal))
     sections, data = [], {"model": args.model, "name": name, "kind": spec.kind,
                           "operating_range_rad_s": list(operating) if operating else None}
@@ -90,8 +106,8 @@ def run(args) -> int:
     data["modes"] = mode_result.to_dict()
 
     figure, ax = plt.subplots(figsize=(8.0, 5.2), layout="constrained")
-    campbell_figure(diagram, ax=ax, unit=shown, title=f"Campbell diagram: {name}")
-    sections.append(("Campbell diagram and critical speeds", [
+    campbell_figure(diagram, ax=ax, unit=shown, title=f"Campbell diagram: {name}", operating=operating)
+    sections.append((CAMPBELL, [
         html.table(["mode", "harmonic", f"speed {shown[0]}", "speed rpm", "ω_d rad/s", "whirl", "log dec"],
                    [[r["mode"], r["harmonic"], r["speed_rad_s"] / shown[1], float(to_rpm(r["speed_rad_s"])),
                      r["frequency_rad_s"], r["whirl"], r["log_dec"]] for r in diagram.critical_speeds]),
@@ -100,7 +116,7 @@ def run(args) -> int:
     data["campbell"] = diagram.to_dict()
 
     if api:
-        fragments = [html.table(["dof", "near", "speed rad/s", "amplitude µm", "AF", "SM %", "required SM %", "pass"],
+        fragments = [html.table(["probe", "near", "speed rad/s", "amplitude µm", "AF", "SM %", "required SM %", "pass"],
                                 [[r["dof"], r["near"], r["speed_rad_s"], r["amplitude_m"] * 1e6,
                                   r["amplification_factor"], r["separation_margin_pct"],
                                   r["required_separation_margin_pct"], r["pass"]] for r in api]),
@@ -110,20 +126,20 @@ def run(args) -> int:
     else:
         fragments = [html.paragraph("No operating range: give [operating] speed_min, speed_max in the model file "
                                     "or --operating-range.")]
-    sections.append(("API 684 unbalance-response assessment", fragments))
+    sections.append((API, fragments))
     data["api684"] = api
 
     figure, ax = plt.subplots(figsize=(7.5, 4.2), layout="constrained")
     stability_figure(stability, ax=ax, unit=shown, title=f"least log decrement: {name}")
-    sections.append(("Stability", [html.paragraph(stability.message()), html.figure_tag(figure, "stability")]))
+    sections.append((STABILITY, [html.paragraph(stability.message()), html.figure_tag(figure, "stability")]))
     plt.close(figure)
     data["stability"] = stability.to_dict()
 
     from .response import response_figure_of
 
-    figure = response_figure_of(response, diagram, shown, f"steady unbalance response: {name}")
+    figure = response_figure_of(response, diagram, shown, f"steady unbalance response: {name}", probes, operating)
     peaks = [p for p in response.peaks if p["dof"].endswith("_r")]
-    sections.append(("Unbalance response", [
+    sections.append((RESPONSE, [
         html.table(["dof", "near", "speed rad/s", "speed rpm", "amplitude µm"],
                    [[p["dof"], p["near"], p["speed_rad_s"], float(to_rpm(p["speed_rad_s"])), p["amplitude_m"] * 1e6]
                     for p in peaks]),
@@ -133,13 +149,14 @@ def run(args) -> int:
 
     datasets = {"campbell": diagram.to_xarray(), "stability": stability.to_xarray(),
                 "response": response.to_xarray(), "modes": mode_result.to_xarray()}
+    runup = None
     if not args.no_runup:
         with progress_bar("run-up", not args.no_progress) as bar:
             runup = model_run_up(spec.model, spec.excitation, spec.runup, spec.control, progress=bar)
         figure, ax = plt.subplots(figsize=(7.5, 4.4), layout="constrained")
-        station = runup.station_names[0]
-        envelope_with_time(runup, station, ax=ax, title=f"{station}: run-up envelope, {runup.message}")
-        sections.append(("Run-up", [
+        station = max(runup.station_names, key=lambda s: float(np.nanmax(runup.curves()[f"{s}_r"])))
+        envelope_with_time(runup, station, ax=ax, title=f"{station}: run-up envelope, {runup.message}", unit=shown)
+        sections.append((RUNUP, [
             html.paragraph(f"{runup.message}; step {runup.step:.3e} s, {runup.n_steps} steps"),
             html.table(["dof", "near", "speed rad/s", "amplitude µm"],
                        [[p["dof"], p["near"], p["speed_rad_s"], p["amplitude_m"] * 1e6] for p in runup.peaks
@@ -149,21 +166,21 @@ def run(args) -> int:
         data["runup"] = runup.to_dict()
         datasets["runup"] = runup.to_xarray()
 
-    if spec.excitation.active and diagram.critical_speeds:
-        speed = float(diagram.critical_speeds[0]["speed_rad_s"])
-        result = floquet(spec.model.system(speed), spec.excitation, speed=speed)
-        figure = floquet_figure(result, f"Floquet analysis at {speed:.1f} rad/s (1st critical)")
-        sections.append(("Anti-resonance design (modulated bearings)", [
-            html.paragraph(f"Ω_ex = {spec.excitation.omega_ex:.2f} rad/s, ε = {spec.excitation.eps}: decay rate "
-                           f"{result.decay_rate:.4f} 1/s, ζ_eq = {result.effective_damping:.5f}, "
-                           f"{'stable' if result.stable else 'UNSTABLE'}"),
-            html.figure_tag(figure, "Floquet multipliers")]))
-        plt.close(figure)
-        data["floquet"] = result.to_dict()
-        datasets["floquet"] = result.to_xarray()
+    if point is not None:
+        runups = None if args.no_runup else {"at the point": runup} if point is spec.excitation else {}
+        fragments, data["design"], more = design_section(spec, point, origin, operating, shown, html,
+                                                         not args.no_progress, runups)
+        sections.append((DESIGN, fragments))
+        datasets.update(more)
+
+    rows = [verdicts.separation_row(diagram, operating, shown, CAMPBELL), verdicts.api_row(api, operating, API),
+            verdicts.stability_row(stability, STABILITY),
+            verdicts.clearance_row(spec.model.stations, response, runup, RUNUP if runup is not None else RESPONSE)]
+    overall = verdicts.overall(rows)
+    data["verdict"], data["verdicts"] = overall, rows
 
     out.mkdir(parents=True, exist_ok=True)
-    page = html.page(f"Design review: {name}", sections)
+    page = html.page(f"Design review: {name}", sections, html.verdict_block(overall, rows))
     write_text(page, out / "report.html")
     write_json(data, out / "report.json")
     for key, dataset in datasets.items():
@@ -172,8 +189,10 @@ def run(args) -> int:
         from ..io.results import dumps
 
         print(dumps({"out": str(out), "files": sorted(p.name for p in out.iterdir()),
-                     "verdict": stability.verdict, "api684_pass": all(r["pass"] for r in api) if api else None}))
+                     "verdict": stability.verdict, "api684_pass": all(r["pass"] for r in api) if api else None,
+                     "overall_verdict": overall}))
     else:
-        print(f"wrote {out / 'report.html'} (and report.json, {', '.join(k + '.nc' for k in datasets)})")
-    return 0
+        print(f"wrote {out / 'report.html'} (and report.json, {', '.join(k + '.nc' for k in datasets)})\n"
+              f"verdict: {overall.upper()}" + "".join(f"\n  {r['check']}: {r['verdict']}: {r['detail']}" for r in rows))
+    return 1 if overall == verdicts.FAIL else 0
 

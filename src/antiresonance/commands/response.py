@@ -1,6 +1,6 @@
 """``antiresonance response MODEL``: analytic steady-state unbalance response vs speed; with ``[excitation]``
 active (ε > 0, Ω_ex > 0) also the harmonic-balance response of the time-periodic system (key
-``harmonic_balance``)."""
+``harmonic_balance``).  Exit status 1 when the verdict fails (unstable, or an API 684 row fails)."""
 
 from __future__ import annotations
 
@@ -15,39 +15,51 @@ def register(subparsers) -> None:
     parser.add_argument("--speeds", metavar="START:STOP:N",
                         help="speed grid in rad/s (default: the model's run-up range, response.points speeds)")
     add_operating_argument(parser)
+    add_probes_argument(parser)
     parser.add_argument("--figure", metavar="FILE.png", help="write the Bode (amplitude, phase) and polar plots")
     parser.set_defaults(handler=run)
 
 
-def evaluator(spec):
-    """speeds (rad/s) → dof → amplitude (m): the model's steady response at any speeds, by its own method."""
-    from ..analysis.linear.response import dof_curves, station_amplitudes
-    from ..analysis.methods import station_response
+def add_probes_argument(parser) -> None:
+    """``--probes``: the probes of the API 684 rows and of the Bode/polar figure."""
+    parser.add_argument("--probes", metavar="STATION[:ORIENTATION],…",
+                        help="probes for the API 684 rows and the figure, e.g. 'disk1,bearing1:45': ORIENTATION "
+                             "y/vertical, z/horizontal, r/major (orbit major semi-axis) or an angle in degrees "
+                             "from +y (up) towards +z; a station alone: its y, z and r (default: every output "
+                             "station's y, z and r)")
 
-    names = tuple(s.name for s in spec.model.stations)
-    return lambda at: dof_curves(names, station_amplitudes(station_response(spec.model, at))[0])
+
+def probes_of(args, spec):
+    """The probes of ``--probes``, or None (the default probes)."""
+    from ..analysis.linear.probes import parse_probes
+
+    if not getattr(args, "probes", None):
+        return None
+    return parse_probes(args.probes, [s.name for s in spec.model.stations])
 
 
-def assess(spec, speeds, operating):
-    """The steady response over ``speeds``, the Campbell result, the API 684 rows (when an operating range is
-    known) and the stability over the range (with the Floquet verdict when the bearings are modulated)."""
+def assess(spec, speeds, operating, probes=None):
+    """The steady response over ``speeds``, the Campbell result, the API 684 rows per probe (when an operating
+    range is known; ``probes`` None: each output station's y, z and r) and the stability over the range (with the
+    Floquet verdict when the bearings are modulated)."""
     import numpy as np
 
-    from ..analysis.linear.api684 import assessment
+    from ..analysis.linear.api684 import probe_assessment
     from ..analysis.linear.campbell import campbell
-    from ..analysis.methods import steady_response
+    from ..analysis.methods import station_response, steady_response
     from ..analysis.periodic.range_stability import modulated_stability_threshold
 
     grid = np.linspace(speeds[0], speeds[-1], 40)
     diagram = campbell(spec.model, grid, 8)
     result = steady_response(spec.model, speeds)
-    api = assessment(result, evaluator(spec), operating) if operating else []
+    api = (probe_assessment(result, lambda at: station_response(spec.model, at), operating, probes)
+           if operating else [])
     stability = modulated_stability_threshold(spec.model, grid, 8, operating, spec.excitation)
     return result, diagram, api, stability
 
 
 def api_table(rows) -> str:
-    lines = [f"{'dof':<18}{'near':<24}{'speed rad/s':>12}{'amp µm':>10}{'AF':>8}{'SM %':>8}{'SM req %':>9}  pass"]
+    lines = [f"{'probe':<18}{'near':<24}{'speed rad/s':>12}{'amp µm':>10}{'AF':>8}{'SM %':>8}{'SM req %':>9}  pass"]
     for r in rows:
         factor = "n/d" if r["amplification_factor"] is None else f"{r['amplification_factor']:.2f}"
         lines.append(f"{r['dof']:<18}{r['near']:<24}{r['speed_rad_s']:>12.2f}{r['amplitude_m'] * 1e6:>10.3f}"
@@ -70,7 +82,8 @@ def run(args) -> int:
     speeds = (parse_grid(args.speeds, "--speeds", args) if args.speeds else
               np.linspace(spec.runup.speed_start, spec.runup.speed_end, spec.response_points))
     operating = operating_range(args, spec)
-    result, diagram, api, stability = assess(spec, speeds, operating)
+    probes = probes_of(args, spec)
+    result, diagram, api, stability = assess(spec, speeds, operating, probes)
     summary, dataset = result.to_dict(), result.to_xarray()
     summary["stable"] = stability.stable
     summary["api684"] = api
@@ -79,7 +92,8 @@ def run(args) -> int:
                                                                                       "frequency_rad_s")}
     human = peak_table(result.peaks)
     if api:
-        human += "\nAPI 684 (orbit major semi-axis at each station):\n" + api_table(api)
+        human += ("\nAPI 684 per probe (_y vertical, _z horizontal, _r orbit major semi-axis, _<θ>deg θ from +y "
+                  "towards +z):\n" + api_table(api))
     else:
         human += "\nAPI 684: no operating range ([operating] in the model file or --operating-range)"
     human += f"\n{stability.message()}\nstable: {stability.stable}"
@@ -99,29 +113,39 @@ def run(args) -> int:
             summary["harmonic_balance"]["note"] = note
             human += f"\nNOTE: {note}"
     if args.figure:
-        write_response_figure(result, diagram, args.figure, unit(args),
-                              f"steady unbalance response: {spec.source['model'].get('name', '')} ({args.model})")
+        write_response_figure(result, diagram, args.figure, unit(args, spec),
+                              f"steady unbalance response: {spec.source['model'].get('name', '')} ({args.model})",
+                              probes, operating)
     emit(args, summary, dataset, spec, human, result.parameters)
-    return 0
+    return verdict_status(stability, api)
 
 
-def write_response_figure(result, diagram, path, unit, title: str) -> None:
+def verdict_status(stability, api) -> int:
+    """Exit status 1 when the verdict fails (unstable, or an API 684 row fails), as ``stability`` exits 1 when
+    unstable; 0 otherwise (marginal included)."""
+    return 1 if stability.verdict == "unstable" or any(not row["pass"] for row in api) else 0
+
+
+def write_response_figure(result, diagram, path, unit, title: str, probes=None, operating=None) -> None:
     import matplotlib.pyplot as plt
 
     from ..io.results import write_figure
 
-    figure = response_figure_of(result, diagram, unit, title)
+    figure = response_figure_of(result, diagram, unit, title, probes, operating)
     write_figure(figure, path)
     plt.close(figure)
 
 
-def response_figure_of(result, diagram, unit, title: str):
-    """Bode and polar plots of the station and direction with the largest peak, critical speeds marked."""
+def response_figure_of(result, diagram, unit, title: str, probes=None, operating=None):
+    """Bode and polar plots of ``probes`` (default: the vertical and horizontal probes of the station with the
+    largest peak), critical speeds marked, the operating range shaded."""
+    from ..analysis.linear.probes import Probe
     from ..plots.response import response_figure
 
-    top = max(result.peaks, key=lambda p: p["amplitude_m"] if p["dof"][-1] in "yz" else -1.0, default=None)
-    dof = top["dof"] if top else f"{result.station_names[0]}_y"
-    station = dof.rsplit("_", 1)[0]
+    if not probes:
+        top = max(result.peaks, key=lambda p: p["amplitude_m"] if p["dof"][-1] in "yz" else -1.0, default=None)
+        station = top["dof"].rsplit("_", 1)[0] if top else result.station_names[0]
+        probes = [Probe(station, 0.0), Probe(station, 90.0)]
     marks = [(f"{r['speed_rad_s'] / unit[1]:.0f} ({r['whirl'][0]})", r["speed_rad_s"])
              for r in diagram.critical_speeds if result.speeds[0] <= r["speed_rad_s"] <= result.speeds[-1]]
-    return response_figure(result, [f"{station}_y", f"{station}_z"], unit=unit, marks=marks, caption=title)
+    return response_figure(result, probes, unit=unit, marks=marks, caption=title, operating=operating)

@@ -13,6 +13,7 @@ def add_operating_argument(parser) -> None:
     parser.add_argument("--operating-range", metavar="A:B",
                         help="operating speed range (minimum operating to maximum continuous speed), rad/s or "
                              "with a unit ('3000rpm:3600rpm'); default: the model file's [operating]")
+    add_units_argument(parser)
 
 
 def parse_grid(text: str, key: str = "--speeds", args=None):
@@ -66,9 +67,25 @@ def operating_range(args, spec) -> tuple[float, float] | None:
     return file_range(spec.source.get("operating"))
 
 
-def unit(args) -> tuple[str, float]:
-    """Display unit of the speeds: the unit the user wrote in ``--speeds``/``--operating-range`` (rad/s default)."""
+UNITS = ("rad/s", "rpm", "Hz")
+
+
+def add_units_argument(parser) -> None:
+    parser.add_argument("--units", choices=UNITS, help="speed unit of the text tables and figures (default: the "
+                                                       "unit written in --speeds/--operating-range, else in the "
+                                                       "model file's [operating] and [runup], else rad/s)")
+
+
+def unit(args, spec=None) -> tuple[str, float]:
+    """Display unit of the speeds: ``--units``; else the first unit written in ``--speeds``,
+    ``--operating-range``, or the model file's ``[operating]`` and ``[runup]`` speeds (``spec``); else rad/s."""
     from ..units import display_unit
 
-    return display_unit(" ".join(filter(None, (getattr(args, "speeds", None),
-                                               getattr(args, "operating_range", None)))))
+    if getattr(args, "units", None):
+        return display_unit(args.units)
+    written = [getattr(args, "speeds", None), getattr(args, "operating_range", None)]
+    if spec is not None:
+        sections = (spec.source.get("operating"), spec.source.get("runup"))
+        written += [v for s in sections if isinstance(s, dict) for v in s.values() if isinstance(v, str)]
+    named = next((text for text in written if text and any(u in text.lower() for u in ("rpm", "hz", "rad"))), "")
+    return display_unit(named)

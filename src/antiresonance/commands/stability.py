@@ -29,7 +29,7 @@ def run(args) -> int:
     result = modulated_stability_threshold(spec.model, speed_grid(args, spec), args.modes,
                                            operating_range(args, spec), spec.excitation)
     if args.figure:
-        write_stability_figure(result, args.figure, unit(args),
+        write_stability_figure(result, args.figure, unit(args, spec),
                                f"stability: {spec.source['model'].get('name', '')} ({args.model})")
     emit(args, result.to_dict(), result.to_xarray(), spec, result.message(), result.parameters)
     return 1 if result.verdict == "unstable" else 0

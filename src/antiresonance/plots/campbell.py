@@ -12,13 +12,14 @@ WHIRL_MARKERS = {"forward": ">", "backward": "<", "mixed": "o"}
 
 
 def campbell_figure(result, *, ax=None, unit: tuple[str, float] = ("rad/s", 1.0), title: str = "",
-                    max_log_dec: float | None = None):
+                    max_log_dec: float | None = None, operating=None):
     """Damped frequency of each tracked mode against speed, coloured by log dec (no line across a step where the
     mode was not followed); markers every few speeds give the whirl (▶ forward, ◀ backward, ● mixed); dashed h×Ω
-    lines; critical speeds circled."""
+    lines; critical speeds circled; the ``operating`` range (rad/s pair) shaded."""
     from matplotlib.collections import LineCollection
     from matplotlib.colors import Normalize
     from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
 
     ax = axes_or_new(ax)
     name, factor = unit
@@ -59,6 +60,9 @@ def campbell_figure(result, *, ax=None, unit: tuple[str, float] = ("rad/s", 1.0)
     handles = [Line2D([], [], ls="", marker=m, color="0.15", label=f"{w} whirl") for w, m in WHIRL_MARKERS.items()]
     handles += [Line2D([], [], ls="", marker="o", mfc="none", mec="tab:red", label="critical speed"),
                 Line2D([], [], ls="--", color="k", label="h × Ω")]
+    if operating:
+        ax.axvspan(operating[0] / factor, operating[1] / factor, color="0.85", alpha=0.6, lw=0, zorder=0)
+        handles.append(Patch(color="0.85", alpha=0.6, label="operating range"))
     ax.legend(handles=handles, fontsize=7, loc="upper left", framealpha=0.9)
     ax.set_title(title, fontsize=9)
     ax.grid(True, lw=0.3)

@@ -15,6 +15,12 @@ th, td { border: 1px solid #ccc; padding: 2px 6px; text-align: right; white-spac
 th { background: #f0f0f0; } td:first-child, th:first-child { text-align: left; }
 img { max-width: 100%; height: auto; display: block; margin: 0.5rem 0; }
 .fail { color: #b00; font-weight: bold; } .pass { color: #070; } p.note { font-size: 0.85rem; color: #555; }
+.verdict { border: 2px solid #070; padding: 0 0.8rem 0.5rem; margin: 1rem 0; }
+.verdict-fail { border-color: #b00; } .verdict h2 { border: none; margin-top: 0.6rem; }
+.verdict td.detail { white-space: normal; text-align: left; min-width: 24rem; } .verdict td.word { text-align: center; }
+.verdict th { text-align: left; }
+tr.check-pass td.word { color: #070; font-weight: bold; }
+tr.check-fail td.word, tr.check-marginal td.word { color: #b00; font-weight: bold; } tr.check-not-assessed td.word { color: #777; }
 """
 
 
@@ -45,9 +51,32 @@ def paragraph(text: str, note: bool = False) -> str:
     return ("<p class='note'>" if note else "<p>") + html.escape(text) + "</p>"
 
 
-def page(title: str, sections) -> str:
-    """The whole page: ``sections`` is a list of (heading, list of HTML fragments)."""
-    parts = [f"<h2>{html.escape(heading)}</h2>" + "".join(fragments) for heading, fragments in sections]
+def bullets(lines) -> str:
+    return "<ul>" + "".join(f"<li>{html.escape(line)}</li>" for line in lines) + "</ul>"
+
+
+def anchor(heading: str) -> str:
+    """The id of a section's heading (letters and digits, the rest as '-')."""
+    return "".join(c if c.isalnum() else "-" for c in heading.lower()).strip("-")
+
+
+def verdict_block(overall: str, rows) -> str:
+    """The verdict at the top: the overall word, then one row per check (``check``, ``verdict``, ``detail``,
+    ``section``), each check linking to its section."""
+    body = "".join(
+        f'<tr class="check-{html.escape(r["verdict"].replace(" ", "-"))}"><td><a href="#{anchor(r["section"])}">'
+        f'{html.escape(r["check"])}</a></td><td class="word">{html.escape(r["verdict"].upper())}</td>'
+        f"<td class='detail'>{html.escape(r['detail'])}</td></tr>" for r in rows)
+    return (f'<section id="verdict" class="verdict verdict-{html.escape(overall)}"><h2>Verdict: {html.escape(overall.upper())}'
+            f'</h2><div class="scroll"><table><thead><tr><th>check</th><th>verdict</th><th>why</th></tr></thead>'
+            f"<tbody>{body}</tbody></table></div></section>")
+
+
+def page(title: str, sections, verdict: str = "") -> str:
+    """The whole page: ``verdict`` (:func:`verdict_block`) first, then ``sections``, a list of (heading, list of
+    HTML fragments), each heading with its :func:`anchor` id."""
+    parts = [f'<h2 id="{anchor(heading)}">{html.escape(heading)}</h2>' + "".join(fragments)
+             for heading, fragments in sections]
     return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'
             f'<meta name="viewport" content="width=device-width, initial-scale=1"><style>{STYLE}</style></head>'
-            f"<body><h1>{html.escape(title)}</h1>{''.join(parts)}</body></html>\n")
+            f"<body><h1>{html.escape(title)}</h1>{verdict}{''.join(parts)}</body></html>\n")

@@ -57,8 +57,22 @@ def polar(phasor, speeds=None, *, ax=None, unit: tuple[str, float] = ("rad/s", 1
     return ax
 
 
-def response_figure(result, dofs, *, unit: tuple[str, float] = ("rad/s", 1.0), marks=(), caption: str = ""):
-    """Bode (left: amplitude over phase) and polar (right) plots of the response at ``dofs`` (``disc_y`` …)."""
+def operating_band(axes, operating, unit: tuple[str, float] = ("rad/s", 1.0)):
+    """The operating range (min operating to max continuous speed, rad/s) shaded on every axes, labelled once."""
+    if operating:
+        low, high = (v / unit[1] for v in operating)
+        for k, ax in enumerate(axes):
+            ax.axvspan(low, high, color="0.85", alpha=0.6, lw=0, label="operating range" if k == 0 else None)
+    return axes
+
+
+def response_figure(result, probes, *, unit: tuple[str, float] = ("rad/s", 1.0), marks=(), caption: str = "",
+                    operating=None):
+    """Bode (left: amplitude over phase) and polar (right) plots of the response read by ``probes``
+    (:class:`~antiresonance.analysis.linear.probes.Probe`); a major-semi-axis probe has an amplitude and no
+    phase.  ``operating`` (rad/s pair) is shaded."""
+    import math
+
     import matplotlib.pyplot as plt
 
     figure = plt.figure(figsize=(11.5, 6.0), layout="constrained")
@@ -66,13 +80,22 @@ def response_figure(result, dofs, *, unit: tuple[str, float] = ("rad/s", 1.0), m
     amplitude_ax = figure.add_subplot(grid[0, 0])
     phase_ax = figure.add_subplot(grid[1, 0], sharex=amplitude_ax)
     polar_ax = figure.add_subplot(grid[:, 1])
-    for dof in dofs:
-        station, direction = dof.rsplit("_", 1)
-        phasor = result.complex_response[:, result.station_names.index(station), "yz".index(direction)]
-        bode(result.speeds, phasor, axes=(amplitude_ax, phase_ax), unit=unit, label=dof)
-        polar(phasor, result.speeds, ax=polar_ax, unit=unit, label=dof)
+    operating_band((amplitude_ax, phase_ax), operating, unit)
+    for probe in probes:
+        if probe.angle_deg is None:
+            amplitude = probe.reading(result.station_names, result.complex_response)
+            amplitude_ax.plot(np.asarray(result.speeds) / unit[1], amplitude * 1e6, lw=1.2, label=probe.name)
+            continue
+        s, theta = result.station_names.index(probe.station), math.radians(probe.angle_deg)
+        phasor = (result.complex_response[:, s, 0] * math.cos(theta)
+                  + result.complex_response[:, s, 1] * math.sin(theta))
+        bode(result.speeds, phasor, axes=(amplitude_ax, phase_ax), unit=unit, label=probe.name)
+        polar(phasor, result.speeds, ax=polar_ax, unit=unit, label=probe.name)
     critical_marks((amplitude_ax, phase_ax), marks, unit)
+    amplitude_ax.set_ylabel("amplitude 0-pk (µm)")
+    phase_ax.set_xlabel(f"speed Ω ({unit[0]})")
     amplitude_ax.legend(fontsize=7, loc="center right", framealpha=0.9)
-    polar_ax.legend(fontsize=7, loc="best")
+    if polar_ax.lines:
+        polar_ax.legend(fontsize=7, loc="best")
     figure.suptitle(caption, fontsize=10)
     return figure

@@ -73,15 +73,16 @@ def sideband_flags(balance, model, output: str, speed_max: float, scale: float) 
 def verify_design(model, excitation, design_speed: float, speeds: np.ndarray, output: str,
                   operating_max: float | None = None, omega_ex_range: tuple | None = None,
                   basis: dict | None = None, n_modes=None, kind: str = "ritz", stability_grid: int = 8,
-                  control: FloquetControl = FloquetControl(), unmodulated=None) -> dict:
+                  control: FloquetControl = FloquetControl(), unmodulated=None, balance=None) -> dict:
     """The fields of ``design --json`` (issue 14) for the point ``excitation`` (its Ω_ex and ε):
     ``{"omega_ex_rad_s", "eps", "stable_all_speeds", "unstable_speeds_rad_s", "operating_max_m",
     "operating_max_unmodulated_m", "critical_peak_m", "critical_peak_unmodulated_m", "sidebands",
     "on_range_edge", "basis", "stability_checks", "harmonics"}``, on the harmonic-balance response at
     ``speeds`` (rad/s) of ``output``; ``omega_ex_range`` (low, high, step) the searched range; ``unmodulated``
-    the harmonic balance at ε = 0 on the same speeds if already computed (it is the same for every point)."""
+    the harmonic balance at ε = 0 on the same speeds if already computed (it is the same for every point),
+    ``balance`` the one at ``excitation`` likewise."""
     top = speeds[-1] if operating_max is None else operating_max
-    balance = harmonic_balance(model, excitation, speeds)
+    balance = harmonic_balance(model, excitation, speeds) if balance is None else balance
     plain = harmonic_balance(model, excitation.scaled(0.0), speeds) if unmodulated is None else unmodulated
     curve, reference = balance.curves()[output], plain.curves()[output]
     window = (design_speed * (1 - CRITICAL_WINDOW), design_speed * (1 + CRITICAL_WINDOW))

@@ -1,8 +1,9 @@
 r"""API 684 unbalance-response assessment: amplification factors and separation margins of the critical speeds.
 
-For each refined peak of the steady unbalance response (:mod:`antiresonance.analysis.linear.peaks`) at the
-orbit's major semi-axis of each output station (``<station>_r``, the largest reading a probe of any orientation
-would give):
+For each refined peak of the steady unbalance response (:mod:`antiresonance.analysis.linear.peaks`) at each
+probe (:func:`probe_assessment`, :mod:`antiresonance.analysis.linear.probes`: by default each output station's
+vertical ``<station>_y``, horizontal ``<station>_z`` and orbit major semi-axis ``<station>_r``, the largest
+reading a probe of any orientation would give; :func:`assessment` reads given dofs of a response):
 
 * **Amplification factor** by the half-power method (API Standard 684, 2nd ed., 2005, the lateral-analysis
   chapter; API Standard 617, 8th ed., 2014, Part 1, lateral analysis): :math:`AF = N_{c}/(N_2 - N_1)`, with :math:`N_1 < N_c < N_2` the speeds where the amplitude is
@@ -113,14 +114,46 @@ def assessment(response, evaluate: Callable[[np.ndarray], dict[str, np.ndarray]]
     """API 684 rows (module docstring) for the peaks of ``response`` at ``dofs`` (default every ``*_r``).
 
     ``evaluate``: speeds (rad/s) → dof → amplitude (m), the analytic response of the same model."""
+    wanted = (lambda dof: dof.endswith("_r")) if dofs is None else (lambda dof: dof in dofs)
+    peaks = [peak for peak in response.peaks if wanted(peak["dof"])]
+    return peak_rows(peaks, response.speeds, response.curves(), evaluate, operating)
+
+
+def probe_assessment(response, phasors: Callable[[np.ndarray], np.ndarray], operating: tuple[float, float],
+                     probes=None) -> list[dict]:
+    """API 684 rows per probe (:mod:`~antiresonance.analysis.linear.probes`; default: each output station's
+    vertical, horizontal and major-semi-axis readings), each row with its ``probe`` (station, orientation).
+
+    The peaks of each probe's reading are refined on the analytic response
+    (:func:`~antiresonance.analysis.linear.peaks.refined_peaks`) and labelled with the critical speeds of
+    ``response``'s own peaks; ``phasors``: speeds (rad/s) → station phasors (speed, station, y|z), m, of the same
+    model.  A split critical gives one row per direction where each direction carries its own peak."""
+    from .peaks import refined_peaks
+    from .probes import default_probes, probe_curves
+
+    probes = list(probes or default_probes(response.station_names))
+    names = response.station_names
+
+    def evaluate(at):
+        return probe_curves(probes, names, phasors(np.asarray(at, dtype=float)))
+
+    curves = probe_curves(probes, names, response.complex_response)
+    criticals = sorted({(p["near"], p["near_speed_rad_s"]) for p in response.peaks}, key=lambda c: c[1])
+    rows = peak_rows(refined_peaks(response.speeds, curves, evaluate, criticals), response.speeds, curves,
+                     evaluate, operating)
+    by_name = {probe.name: probe for probe in probes}
+    return [{**row, "probe": {"station": by_name[row["dof"]].station,
+                              "orientation": by_name[row["dof"]].orientation}} for row in rows]
+
+
+def peak_rows(peaks, speeds, curves, evaluate, operating: tuple[float, float]) -> list[dict]:
+    """One API 684 row per peak (``dof``, ``near``, ``speed_rad_s``, ``amplitude_m``) of the amplitude
+    ``curves`` (dof → values over ``speeds``), half-power points searched on ``evaluate``."""
     speed_min, speed_max = operating
-    curves = response.curves()
     rows = []
-    for peak in response.peaks:
+    for peak in peaks:
         dof = peak["dof"]
-        if (dofs is None and not dof.endswith("_r")) or (dofs is not None and dof not in dofs):
-            continue
-        (n1, why1), (n2, why2) = half_power_points(response.speeds, curves[dof], peak["speed_rad_s"],
+        (n1, why1), (n2, why2) = half_power_points(speeds, curves[dof], peak["speed_rad_s"],
                                                    peak["amplitude_m"], evaluate, dof)
         factor = None if n1 is None or n2 is None or n2 <= n1 else peak["speed_rad_s"] / (n2 - n1)
         margin, below = separation_margin(peak["speed_rad_s"], speed_min, speed_max)
