@@ -8,7 +8,13 @@ import pytest
 from builders import chain
 
 from antiresonance.analysis.periodic.floquet import FloquetControl, floquet
-from antiresonance.analysis.periodic.hill import HillControl, basis_study, choose_basis_size, hill_exponent
+from antiresonance.analysis.periodic.hill import (
+    HillControl,
+    basis_study,
+    choose_basis_size,
+    hill_exponent,
+    hill_floquet,
+)
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.io.model_file import load_model
 
@@ -79,3 +85,34 @@ def test_turbine_full_state_exponent():
     assert hill.converged and hill.decay_rate == pytest.approx(53.853, rel=1e-4)
     ritz = floquet(system, law, FloquetControl(basis="ritz"), 8, check_truncation=False)
     assert ritz.decay_rate_of(3) == pytest.approx(hill.decay_rate, rel=0.01)
+
+
+def test_choose_basis_size_stops_at_the_largest():
+    """``largest`` ends the doubling unconverged (the CLI's automatic size stops at 32 modes): on the 12-mass
+    chain the modal basis from 2 modes is not converged at 4 (changes 0.9 % then 6 %: see above), and with
+    ``largest=2`` only one size is tried."""
+    system = chain()
+    omegas = np.sort(np.abs(np.linalg.eigvals(system.state_matrix()).imag))[::2]
+    excitation = Excitation(eps=0.5, omega_ex=float(omegas[2] - omegas[0]))
+    alone = choose_basis_size(system, excitation, 1, kind="modal", start=2, largest=2)
+    assert alone["modes"] == 2 and not alone["converged"] and len(alone["history"]) == 1
+    least = choose_basis_size(system, excitation, None, kind="ritz", start=3, largest=6)
+    assert [row["modes"] for row in least["history"]] == [3, 6] and least["modes"] in (3, 6)
+
+
+def test_hill_floquet_is_a_floquet_result(jeffcott):
+    """:func:`hill_floquet`: Hill's exponents of the chosen modes as a FloquetResult (each with its conjugate,
+    multipliers e^{ρT}, no time step), equal in real part to the RK4 monodromy's at 1280 steps (1e-8 relative,
+    as above), its least-damped mode and verdict over those modes."""
+    system, excitation = jeffcott
+    law = replace(excitation, eps=0.8)
+    result, found = hill_floquet(system, law, [1, 2], speed=233.0)
+    assert [h.mode for h in found] == [1, 2] and result.n_steps == 0 and result.speed == 233.0
+    assert list(result.modes) == [1, 1, 2, 2] and np.all(result.resolved)
+    assert result.exponents[1] == np.conj(result.exponents[0])
+    assert np.allclose(result.multipliers, np.exp(result.exponents * result.period), rtol=1e-14)
+    reference = floquet(system, law, FloquetControl(steps=1280))
+    for mode in (1, 2):
+        assert result.decay_rate_of(mode) == pytest.approx(reference.decay_rate_of(mode), rel=1e-8)
+    assert result.stable and result.to_dict()["least_damped_mode"] in (1, 2)
+    assert result.basis == {"modes_kept": 3, "modes_total": 3, "states": 8}

@@ -157,3 +157,171 @@ def test_design_and_runup_map_on_the_turbine(capsys, tmp_path):
     summary = json.loads(capsys.readouterr().out)
     assert code == 0 and summary["computed_now"] == 4
     assert 5 < summary["best"]["peak_first_critical"] * 1e6 < 30  # mid-span |y|, µm (22 µm steady, ε = 0)
+
+
+# A shaft line of 11 stations (44 dof, 88 states: above FULL_STATE_LIMIT = 64) small enough for its full-state
+# monodromy (88² × 3606 steps × 5 periods: 2 s), on cross-coupled bearings, modulated at ε = 0.5.
+LINE_88 = """
+[model]
+type = "shaft_line"
+name = "11-station line"
+[rotor]
+start = "left"
+gyroscopic = true
+[[segment]]
+length = 1.0
+outer_diameter = 0.1
+divisions = 5
+end = "mid"
+[[segment]]
+length = 1.0
+outer_diameter = 0.1
+divisions = 5
+end = "right"
+[[added_mass]]
+station = "mid"
+mass = 50.0
+[[bearing]]
+station = "left"
+coefficients = [[0.0, 5e7, 1e7, -1e7, 3e7, 2e4, 1e3, 1e3, 3e4]]
+[[bearing]]
+station = "right"
+coefficients = [[0.0, 5e7, 1e7, -1e7, 3e7, 2e4, 1e3, 1e3, 3e4]]
+[[unbalance]]
+station = "mid"
+magnitude = 1e-3
+[excitation]
+eps = 0.5
+omega_ex = 1000.0
+[runup]
+speed_end = 500.0
+acceleration = 100.0
+"""
+
+
+@pytest.fixture(scope="module")
+def line_88(tmp_path_factory):
+    path = tmp_path_factory.mktemp("line") / "line88.toml"
+    path.write_text(LINE_88)
+    return path
+
+
+def test_basis_full_on_a_small_model_is_the_default_full_state(capsys):
+    """``--basis full`` (issue 21 item 10) on the Jeffcott rotor (8 states, within FULL_STATE_LIMIT): the same
+    full-state monodromy as the default, the same exponents, no Hill cross-check and no basis doubling."""
+    arguments = ["floquet", "examples/jeffcott.toml", "--speed", "critical1", "--set", "excitation.eps=0.8", "--json"]
+    assert main(arguments) == 0
+    default = json.loads(capsys.readouterr().out)
+    assert main([*arguments, "--basis", "full"]) == 0
+    full = json.loads(capsys.readouterr().out)
+    assert full["exponents"] == default["exponents"] and full["basis"] == default["basis"] == {
+        "modes_kept": 3, "modes_total": 3, "states": 8}
+    assert "hill" not in full and "basis_size" not in full
+
+
+def test_basis_full_refusals(capsys):
+    """``--basis full`` keeps every mode, so not with ``--modes``; ``map`` and ``design`` refuse it (each of their
+    grid points would be a full-state monodromy); an unknown basis names the three values."""
+    assert main(["floquet", "examples/jeffcott.toml", "--speed", "300", "--basis", "full", "--modes", "2"]) == 2
+    assert "--modes = 2: cannot go with --basis full" in capsys.readouterr().err
+    assert main(["design", "examples/jeffcott.toml", "--speed", "critical1", "--omega-ex-range", "960:1920",
+                 "--eps-max", "0.8", "--basis", "full"]) == 2
+    assert "--basis = 'full': is floquet's only: map and design take ritz or modal" in capsys.readouterr().err
+    assert main(["map", "examples/jeffcott.toml", "--omega-ex", "1000:1600:4", "--eps", "0.2:0.8:3", "--out",
+                 "unused.nc", "--basis", "full"]) == 2
+    assert "--basis = 'full'" in capsys.readouterr().err
+    assert main(["floquet", "examples/jeffcott.toml", "--speed", "300", "--basis", "eigen"]) == 2
+    assert "must be one of ritz, modal, full" in capsys.readouterr().err
+
+
+def test_automatic_basis_size_on_a_large_model(capsys, line_88):
+    """Without ``--modes`` above 64 states the Ritz basis is doubled from 8 modes until the decay rate followed
+    (here the least-damped exponent's) changes by < 1 %: the history in JSON ``basis_size`` and on stderr, the
+    run on the chosen size, whose truncation check is that doubling's last step."""
+    assert main(["floquet", str(line_88), "--speed", "200", "--json"]) == 0
+    captured = capsys.readouterr()
+    data = json.loads(captured.out)
+    size = data["basis_size"]
+    assert size["kind"] == "ritz" and size["tolerance"] == 0.01 and size["history"][0]["modes"] == 8
+    assert [row["modes"] for row in size["history"]] == [8 * 2 ** k for k in range(len(size["history"]))]
+    last = size["history"][-1]["relative_change"]
+    assert (size["converged"] and last < 0.01) or (not size["converged"] and size["history"][-1]["modes"] == 32)
+    assert data["basis"]["modes_kept"] == size["modes"]
+    assert data["truncation"]["relative_change"] == pytest.approx(last, rel=1e-9)
+    assert f"basis: {size['modes']} ritz modes (doubling: 8: " in captured.err
+
+
+def test_basis_full_on_a_large_model_with_its_hill_cross_check(capsys, line_88):
+    """``--basis full`` on 88 states: the cost on stderr, the full-state monodromy (every mode: 44), and Hill's
+    exponent of the target mode beside it.  Hill's method has no time step and the RK4 monodromy at 3606 steps
+    per period an error of order (hλ)⁴: the two decay rates of mode 3 agree to 1e-8 of |ρ| (measured 2e-13).
+    The reduced default (8 Ritz modes) is within 1 % of the full state, the automatic size's tolerance
+    (measured 2e-4 on mode 3)."""
+    assert main(["floquet", str(line_88), "--speed", "200", "--mode", "3", "--basis", "full", "--json"]) == 0
+    captured = capsys.readouterr()
+    full = json.loads(captured.out)
+    assert "88 states, --basis full: the full-state monodromy integrates 88 columns" in captured.err
+    assert full["basis"] == {"modes_kept": 44, "modes_total": 44, "states": 88} and "basis_size" not in full
+    hill = full["hill"]
+    assert hill["monodromy"] is True and hill["modes"] == [3] and hill["exponents"][0]["converged"]
+    assert hill["relative_difference"] < 1e-8
+    assert hill["exponents"][0]["decay_rate_per_s"] == pytest.approx(full["target_mode"]["decay_rate_per_s"],
+                                                                     rel=1e-8)
+    assert main(["floquet", str(line_88), "--speed", "200", "--mode", "3", "--json"]) == 0
+    reduced = json.loads(capsys.readouterr().out)
+    assert reduced["basis"]["states"] < 88
+    assert reduced["target_mode"]["decay_rate_per_s"] == pytest.approx(full["target_mode"]["decay_rate_per_s"],
+                                                                       rel=0.01)
+
+
+@pytest.mark.slow  # 10 s: Hill's method for 8 modes and the full-state monodromy
+def test_basis_full_by_hill_equals_the_full_state_monodromy(capsys, line_88, monkeypatch):
+    """Above the monodromy's work limit ``--basis full`` takes Hill's method alone (forced here by a zero limit):
+    the exponents of modes 1-8 (the least-damped candidates), each equal in real part to the full-state
+    monodromy's exponent of its mode to 1e-8 of |ρ| (measured ≤ 1e-9; the imaginary parts are equal modulo
+    Ω_ex and sign), the verdict over those modes; ``--check-convergence`` has no time step to refine there."""
+    from antiresonance.analysis.periodic.floquet import floquet
+    from antiresonance.commands import options
+    from antiresonance.io.model_file import load_model
+
+    monkeypatch.setattr(options, "MONODROMY_WORK_LIMIT", 0.0)
+    assert main(["floquet", str(line_88), "--speed", "200", "--basis", "full", "--check-convergence"]) == 2
+    assert "--check-convergence" in capsys.readouterr().err
+    assert main(["floquet", str(line_88), "--speed", "200", "--basis", "full", "--json"]) == 0
+    captured = capsys.readouterr()
+    data = json.loads(captured.out)
+    assert "Hill's method instead, no time step: modes 1, 2, 3, 4, 5, 6, 7, 8" in captured.err
+    assert data["hill"]["monodromy"] is False and data["hill"]["modes"] == list(range(1, 9))
+    assert data["steps_per_period"] == 0 and data["hill"]["monodromy_steps_per_period"] > 0
+    assert sorted({row["mode"] for row in data["exponents"]}) == list(range(1, 9))
+    spec = load_model(line_88)
+    monodromy = floquet(spec.model.system(200.0), spec.excitation, speed=200.0)
+    for row in data["hill"]["exponents"]:
+        exponent = monodromy.exponents[monodromy.mode_index(row["mode"])]
+        assert abs(row["exponent"][0] - exponent.real) <= 1e-8 * abs(exponent)
+    assert data["least_damped_mode"] == 2 and data["decay_rate_per_s"] == pytest.approx(
+        monodromy.decay_rate_of(2), rel=1e-8)
+    assert data["stable"] is True
+
+
+@pytest.mark.slow
+def test_basis_full_on_the_turbine_is_hill(capsys):
+    """The turbine (488 states): its full-state monodromy (8 × 40204 RK4 steps on 488 columns, about 7 min) is
+    above the work limit, so ``--basis full`` gives Hill's exponents; mode 3 (the critical) is within 1 % of the
+    default reduced basis, whose automatic size converges at 8 Ritz modes (8 → 16: 0.06 %; Hill against 8 Ritz
+    modes measured 0.05 %, and tests/analysis/test_floquet_hill.py holds 8 Ritz modes within 1 % of Hill at
+    310 rad/s)."""
+    arguments = ["floquet", "examples/turbine.toml", "--speed", "314", "--mode", "3", "--set", "excitation.eps=0.8",
+                 "--json"]
+    assert main([*arguments, "--basis", "full"]) == 0
+    captured = capsys.readouterr()
+    full = json.loads(captured.out)
+    assert "488 states, --basis full" in captured.err and "Hill's method instead" in captured.err
+    hill = {row["mode"]: row for row in full["hill"]["exponents"]}
+    assert full["hill"]["monodromy"] is False and hill[3]["converged"]
+    assert full["target_mode"]["decay_rate_per_s"] == pytest.approx(hill[3]["decay_rate_per_s"], rel=1e-12)
+    assert main(arguments) == 0
+    reduced = json.loads(capsys.readouterr().out)
+    size = reduced["basis_size"]
+    assert size["converged"] and size["history"][-1]["relative_change"] < 0.01
+    assert reduced["target_mode"]["decay_rate_per_s"] == pytest.approx(hill[3]["decay_rate_per_s"], rel=0.01)

@@ -94,9 +94,11 @@ def test_floquet_target_mode(capsys):
 
 def test_critical_speed_of_constant_bearings(capsys, tmp_path):
     """``--speed critical1`` on a shaft line whose bearings are one-row speed tables (it failed: "the model has
-    0 critical speeds").  Non-gyroscopic, uncoupled bearings: the 1st critical is the lowest undamped natural
-    frequency √eig(K + K_b, M) within the bearing-damping shift (< 0.5 %); the NetCDF provenance is the
-    result's (the system at that speed), not the nominal one's."""
+    0 critical speeds").  Non-gyroscopic, uncoupled bearings: the 1st critical is the vertical mode, the 2nd
+    undamped natural frequency √eig(K + K_b, M), within the bearing-damping shift (< 0.5 %).  The horizontal mode
+    2.4 % below it (softer, more damped bearings) peaks at 32 % of its orbit on its flank: a minor critical
+    speed, not the one a design is for (issue 21 item 8).  The NetCDF provenance is the result's (the system at
+    that speed), not the nominal one's."""
     model = tmp_path / "line.toml"
     model.write_text(LINE)
     out = tmp_path / "f.nc"
@@ -106,9 +108,18 @@ def test_critical_speed_of_constant_bearings(capsys, tmp_path):
     assert code == 0 and "critical speeds (steady unbalance response peaks" in captured.err
     system = load_model(model).model.system(0.0)
     reference = np.sqrt(scipy.linalg.eigh(system.stiffness + system.bearing_stiffness, system.mass,
-                                          eigvals_only=True)[0])
+                                          eigvals_only=True)[1])
     assert data["speed_rad_s"] == pytest.approx(reference, rel=5e-3)
     with xr.open_dataset(out) as stored:
         assert stored.attrs["param_speed_rad_s"] == pytest.approx(data["speed_rad_s"], rel=1e-12)
     assert main(["floquet", str(model), "--speed", "critical9"]) == 2
     assert "critical speeds" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("command", ["floquet", "map", "design"])
+def test_point_options_help_renders(capsys, command):
+    """argparse expands ``%`` in help texts: the --modes help's '< 1 %' must be written '%%' (it raised)."""
+    with pytest.raises(SystemExit) as stop:
+        main([command, "--help"])
+    out = capsys.readouterr().out
+    assert stop.value.code == 0 and "ritz|modal|full" in out and "changes by < 1 %" in out

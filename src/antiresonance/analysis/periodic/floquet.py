@@ -155,10 +155,24 @@ def mode_labels(eigenvalues: np.ndarray) -> np.ndarray:
     return labels
 
 
+_LAST_EIGEN: tuple = (None, None)  # (system, eigen-decomposition of its state matrix) of the last reduced basis
+
+
+def _state_eigen(system: RotorSystem) -> tuple[np.ndarray, np.ndarray]:
+    """``np.linalg.eig(system.state_matrix())``, kept for the last ``system`` object (a frozen model): a basis
+    doubling and its truncation checks build several bases of one system, and on the 488-state turbine this
+    solve is 2 s of each 3 s reduced run.  Read-only: the callers copy what they take."""
+    global _LAST_EIGEN
+    last = _LAST_EIGEN
+    if last[0] is not system:
+        last = _LAST_EIGEN = (system, np.linalg.eig(system.state_matrix()))
+    return last[1]
+
+
 def reduced_basis(system: RotorSystem, n_modes: int | None, kind: str = "modal") -> Basis:
     """The basis of ``kind`` (:data:`BASES`: :func:`_modal_columns` or :func:`_ritz_columns`) for the lowest
     ``n_modes`` oscillatory modes; the full state if None."""
-    values, vectors = np.linalg.eig(system.state_matrix())
+    values, vectors = _state_eigen(system)
     labels = mode_labels(values)
     total = int(np.max(labels, initial=0))
     if n_modes is None:

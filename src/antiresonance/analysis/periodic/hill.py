@@ -34,7 +34,7 @@ import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 
 from ...errors import require
-from .floquet import FloquetControl, floquet, mode_labels, scaled
+from .floquet import FloquetControl, FloquetResult, floquet, mode_labels, scaled
 from .system import PeriodicSystem, periodic_system
 
 
@@ -150,6 +150,27 @@ def hill_exponent(system, excitation, mode: int, control: HillControl = HillCont
         previous, harmonics = exponent, 2 * harmonics
 
 
+def hill_floquet(system, excitation, modes, speed: float | None = None,
+                 control: HillControl = HillControl()) -> tuple[FloquetResult, list[HillExponent]]:
+    r"""Full-state Floquet exponents of ``modes`` (numbers at ε = 0) by :func:`hill_exponent`, as a
+    :class:`~antiresonance.analysis.periodic.floquet.FloquetResult` of those modes only: each mode's exponent
+    and its conjugate (the system is real), multipliers :math:`e^{\rho T}`, every exponent resolved (Hill's method
+    has no double-precision floor on :math:`|\mu|`) and no time step (``n_steps`` 0).  Its ``stable``,
+    ``decay_rate`` and least-damped mode are over ``modes``, not over every mode of the model.  Needs Ω_ex > 0."""
+    require(excitation.omega_ex > 0, "omega_ex", excitation.omega_ex, "must be > 0 for a Floquet analysis")
+    found = [hill_exponent(system, excitation, int(mode), control) for mode in modes]
+    total = int(np.max(mode_labels(np.linalg.eigvals(system.state_matrix())), initial=0))
+    exponents = np.array([value for h in found for value in (h.exponent, np.conj(h.exponent))])
+    eigenvalues = np.array([value for h in found for value in (h.eigenvalue, np.conj(h.eigenvalue))])
+    labels = np.array([h.mode for h in found for _ in range(2)], dtype=np.int64)
+    period = 2 * math.pi / excitation.omega_ex
+    result = FloquetResult(exponents, np.exp(exponents * period), labels, eigenvalues,
+                           np.ones(exponents.size, bool), period, 0.0, 0, excitation, speed,
+                           {"modes_kept": total, "modes_total": total, "states": 2 * system.n_dof},
+                           dict(system.parameters))
+    return result, found
+
+
 def basis_study(system, excitation, mode: int, sizes=(8, 16, 32, 64), kinds=("modal", "ritz"),
                 control: FloquetControl = FloquetControl(), reference: HillExponent | None = None) -> dict:
     """Decay rate of ``mode`` on each reduced basis (kind, size) against the full-state Hill exponent:
@@ -168,16 +189,19 @@ def basis_study(system, excitation, mode: int, sizes=(8, 16, 32, 64), kinds=("mo
     return {"full_state": reference.to_dict(), "rows": rows}
 
 
-def choose_basis_size(system, excitation, mode: int, kind: str = "ritz", start: int = 8, tolerance: float = 0.01,
-                      control: FloquetControl = FloquetControl(), reference: HillExponent | None = None) -> dict:
-    """Smallest basis of ``kind`` (doubling from ``start`` modes) whose decay rate of ``mode`` changes by less
-    than ``tolerance`` (relative) on the next doubling and, given the full-state ``reference``, is also within
-    ``tolerance`` of it (the doubling alone can stop early: on the 12-mass chain of the tests the modal basis
-    changes by 0.9 % from 4 to 8 modes while 4 modes are 6 % off the full state).
+def choose_basis_size(system, excitation, mode: int | None, kind: str = "ritz", start: int = 8,
+                      tolerance: float = 0.01, control: FloquetControl = FloquetControl(),
+                      reference: HillExponent | None = None, largest: int | None = None) -> dict:
+    """Smallest basis of ``kind`` (doubling from ``start`` modes) whose decay rate of ``mode`` (None: of the
+    least-damped exponent, whichever mode it is) changes by less than ``tolerance`` (relative) on the next
+    doubling and, given the full-state ``reference``, is also within ``tolerance`` of it (the doubling alone can
+    stop early: on the 12-mass chain of the tests the modal basis changes by 0.9 % from 4 to 8 modes while 4 modes
+    are 6 % off the full state).
 
     Returns ``{"kind", "modes", "converged", "relative_error_full_state", "history": [{"modes",
-    "decay_rate_per_s", "relative_change", "relative_error_full_state"}]}``; the full modal count ends the
-    doubling."""
+    "decay_rate_per_s", "relative_change", "relative_error_full_state"}]}``; the full modal count, or ``largest``
+    modes (the doubling tries no basis beyond it), ends the doubling, unconverged unless the last change is
+    below ``tolerance``."""
     control = replace(control, basis=kind)
     size, previous, history = start, None, []
 
@@ -194,7 +218,7 @@ def choose_basis_size(system, excitation, mode: int, kind: str = "ritz", start: 
         if change is not None and change < tolerance and (reference is None or error(previous[1]) < tolerance):
             return {"kind": kind, "modes": previous[0], "converged": True,
                     "relative_error_full_state": error(previous[1]), "history": history}
-        if kept >= total:
+        if kept >= total or (largest is not None and 2 * size > largest):
             return {"kind": kind, "modes": kept, "converged": change is not None and change < tolerance,
                     "relative_error_full_state": error(rate), "history": history}
         previous, size = (kept, rate), 2 * size
