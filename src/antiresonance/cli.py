@@ -111,8 +111,10 @@ def _run(argv: list[str] | None) -> int:
         return 2
     from .errors import InputError
 
+    from .solvers.threads import blas_threads
+
     try:
-        with warnings.catch_warnings():
+        with warnings.catch_warnings(), blas_threads():
             warnings.showwarning = _one_line_warning(warnings.showwarning)
             return args.handler(args)
     except InputError as error:

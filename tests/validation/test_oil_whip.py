@@ -115,10 +115,11 @@ def test_the_whip_frequency_is_the_one_in_the_runs_own_history(tmp_path):
 def test_a_sweep_that_misses_the_operating_range_is_not_its_verdict(onset):
     """Issue 21 item 1: the stability verdict is for the operating range, checked there whatever sweep is asked
     for.  A sweep of 100-180 rad/s (below the 211 rad/s onset) with an operating range of 220-300 rad/s (past
-    it) was "stable: True", its least log dec taken on the sweep and labelled as the operating range's."""
+    it) was "stable: True", its least log dec taken on the sweep and labelled as the operating range's.  Both
+    commands exit 1 on the unstable verdict (one exit status per verdict: ``response`` exited 0)."""
     for command in ("response", "stability"):
         process = cli(command, "--speeds", "100:180:5", "--operating-range", "220:300")
-        assert process.returncode == (0 if command == "response" else 1), process.stderr
+        assert process.returncode == 1, process.stderr
         data = json.loads(process.stdout)
         level = (data["stability"] if command == "response" else data)["level1"]
         assert data["stable"] is False and level["verdict"] == "unstable"
