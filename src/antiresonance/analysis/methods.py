@@ -27,7 +27,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..models.shaft_line import ShaftLine
+from ..models.shaft_line import DOF_PER_STATION, ShaftLine
 from ..solvers.step_rule import StepControl
 from .linear.modes import critical_speeds
 from .linear.response import ResponseResult, unbalance_response
@@ -62,6 +62,7 @@ class Methods:
     critical_speeds: Callable[..., list[tuple[str, float]]]
     critical_speeds_from: str
     station_response: Callable[..., np.ndarray]
+    vertical: Callable[..., np.ndarray]
 
 
 def assembled_run_up(model, excitation, runup, control: StepControl = StepControl(), **options) -> RunUpResult:
@@ -77,6 +78,21 @@ def assembled_response(model, speeds) -> ResponseResult:
 def assembled_station_response(model, speeds) -> np.ndarray:
     """Analytic complex (y, z) amplitudes of ``model.system()`` at its stations."""
     return assembled_amplitudes(model.system(), speeds)
+
+
+def assembled_vertical(model) -> np.ndarray:
+    """1 at the y dof of every station of ``model.system()`` (all its dofs are stations' y and z)."""
+    system = model.system()
+    shape = np.zeros(system.n_dof)
+    shape[[s.iy for s in system.stations]] = 1.0
+    return shape
+
+
+def line_vertical(line: ShaftLine) -> np.ndarray:
+    """1 at the y dof of every station of the line (named or not), 0 at z and the rotations."""
+    shape = np.zeros(line.n_dof)
+    shape[0::DOF_PER_STATION] = 1.0
+    return shape
 
 
 def assembled_critical_speeds(model, count: int) -> list[tuple[str, float]]:
@@ -133,10 +149,10 @@ def merged(rows: list[tuple[str, float]]) -> list[tuple[str, float]]:
 
 
 ASSEMBLED = Methods(assembled_run_up, assembled_response, assembled_critical_speeds,
-                    "damped natural frequencies at that speed", assembled_station_response)
+                    "damped natural frequencies at that speed", assembled_station_response, assembled_vertical)
 METHODS: dict[type, Methods] = {
     ShaftLine: Methods(ttmm_run_up, line_response, shaft_line_critical_speeds,
-                       "steady unbalance response peaks, bearings at each speed", line_amplitudes),
+                       "steady unbalance response peaks, bearings at each speed", line_amplitudes, line_vertical),
 }
 
 
@@ -158,6 +174,14 @@ def steady_response(model, speeds: np.ndarray) -> ResponseResult:
 def station_response(model, speeds: np.ndarray) -> np.ndarray:
     """Complex (y, z) amplitudes of ``model`` at its output stations (n_speeds, n_stations, 2), m, by its method."""
     return methods_of(model).station_response(model, np.asarray(speeds, dtype=float))
+
+
+def static_equilibrium(model, gravity: float):
+    """The bearings' static reactions and the shaft's deflection under ``gravity`` m/s²
+    (:func:`~antiresonance.analysis.linear.static.static_reactions`, rigid supports)."""
+    from .linear.static import static_reactions
+
+    return static_reactions(model.system(0.0), methods_of(model).vertical(model), gravity)
 
 
 def find_critical_speeds(model, count: int) -> list[tuple[str, float]]:

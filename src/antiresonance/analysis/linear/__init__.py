@@ -11,5 +11,7 @@ May import: ``models``, ``bearings``, ``solvers`` and the modules of this room; 
 ``transfer_matrix``  transfer matrices of a shaft line (Riccati form): roots, Campbell, steady response
 ``api684``           amplification factors and separation margins (API 684 / API 617)
 ``peaks``            peaks of amplitude-vs-speed curves, near a critical or refined on an analytic response
+``probes``           what a probe (station and orientation) reads of the steady orbit
+``static``           static equilibrium under gravity: bearing reactions, shaft deflection
 ===================  ======================================================================================
 """
