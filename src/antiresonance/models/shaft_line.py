@@ -45,6 +45,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -439,21 +440,35 @@ class ShaftLine:
         modulated part (K_b, C_b)."""
         speed = self.nominal_speed if speed is None else float(speed)
         n = self.n_dof
-        mass, stiffness, gyro = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
+        mass, stiffness, gyro = self._shaft_matrices
         bearing_k, bearing_c = np.zeros((n, n)), np.zeros((n, n))
-        for k, block in enumerate(self.segment_stiffness()):
-            span = slice(4 * k, 4 * k + 8)
-            stiffness[span, span] += block
-        m_blocks, g_blocks = self.station_inertia()
         k_blocks, c_blocks = self.bearing_blocks(speed)
-        for k in range(self.n_stations):
+        for bearing in self.bearings:
+            k = self.index(bearing.station)
             span = slice(4 * k, 4 * k + 4)
-            mass[span, span] = m_blocks[k]
-            gyro[span, span] = g_blocks[k]
             bearing_k[span, span] = k_blocks[k]
             bearing_c[span, span] = c_blocks[k]
         return RotorSystem(mass, stiffness, speed * gyro, bearing_k, bearing_c, self.unbalance_vector().ravel(),
                            self.outputs(), self.parameters(speed), self.bearing_slots())
+
+    @cached_property
+    def _shaft_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(M, K, G) of the shaft and the added masses, which no speed changes: assembled once per line and
+        shared, read-only, by every :meth:`system` (the turbine's 976-dof assembly was 6 ms of each of the
+        hundreds of systems a command builds)."""
+        n = self.n_dof
+        mass, stiffness, gyro = np.zeros((n, n)), np.zeros((n, n)), np.zeros((n, n))
+        for k, block in enumerate(self.segment_stiffness()):
+            span = slice(4 * k, 4 * k + 8)
+            stiffness[span, span] += block
+        m_blocks, g_blocks = self.station_inertia()
+        for k in range(self.n_stations):
+            span = slice(4 * k, 4 * k + 4)
+            mass[span, span] = m_blocks[k]
+            gyro[span, span] = g_blocks[k]
+        for matrix in (mass, stiffness, gyro):
+            matrix.flags.writeable = False
+        return mass, stiffness, gyro
 
     def bearing_slots(self) -> tuple[BearingSlot, ...]:
         """Where each bearing's (y, z) matrices enter the assembled system, in the order of :attr:`bearings`."""
