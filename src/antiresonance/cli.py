@@ -110,7 +110,6 @@ def _run(argv: list[str] | None) -> int:
         parser().print_help()
         return 2
     from .errors import InputError
-
     from .solvers.threads import blas_threads
 
     try:

@@ -4,6 +4,12 @@ Convention for model files and the command line: a bare number is SI (rad/s for 
 a unit (a decimal number and a unit expression, parsed, never evaluated: :func:`quantity`), converted by
 pint: ``"50 mm"``, ``"211 GPa"``, ``"0.03 Pa*s"``, ``"26 kN"``, ``"7200 rpm"`` or ``"1.2 Hz"``
 (revolutions per second).
+
+Magnitudes: a value more than :data:`FAR` times beyond either end of its plausible range (a key's
+``plausible``; :data:`SPEED_PLAUSIBLE` for every speed, in a file or on the command line) is refused by
+:func:`refuse_far` naming the key, the value and the range: no unit slip is that large (writing GPa as Pa is
+10⁹), and such magnitudes (1e300 kg, 1e-300 m) overflow or underflow the physics.  A value mildly outside is
+accepted (a model file warns).
 """
 
 from __future__ import annotations
@@ -30,6 +36,29 @@ def registry():
 NUMBER = re.compile(r"\s*([+-]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][+-]?\d+)?)\s*(.*?)\s*", re.S)
 UNIT_TOKEN = re.compile(r"\s*(?:[A-Za-zµμΩ°%]+(?:\s*(?:\*\*|\^)\s*[+-]?[1-4])?|[*/·()])")
 MAX_UNIT = 40  # characters of a unit expression
+FAR = 1e9  # beyond a plausible end by more than this factor: refused (a unit slip, GPa written as Pa, is 1e9)
+SPEED_PLAUSIBLE = (1e-3, 1e6)  # rad/s: 0.01 rpm to 9.5 million rpm (0 is a speed too: standstill)
+
+
+def far_range(plausible: tuple[float, float]) -> tuple[float, float]:
+    """The magnitudes accepted at all for a ``plausible`` range (low, high): :data:`FAR` × beyond either end."""
+    return plausible[0] / FAR, plausible[1] * FAR
+
+
+def refuse_far(value: float, plausible: tuple[float, float], key: str, shown: object, unit: str = "") -> bool:
+    """:class:`InputError` naming ``key`` (``shown``: the value as written) when ``|value|`` (≠ 0) lies more than
+    :data:`FAR` times beyond ``plausible``; else whether it lies outside ``plausible`` (a warning's matter)."""
+    magnitude = abs(value)
+    if magnitude == 0.0 or not math.isfinite(magnitude):
+        return False
+    low, high = plausible
+    lowest, highest = far_range(plausible)
+    if not lowest <= magnitude <= highest:
+        unit = f" {unit}" if unit else ""
+        raise InputError(key, shown, f"far outside the plausible range {low:g} to {high:g}{unit} (more than "
+                                     f"{FAR:g}× beyond it; a magnitude must be within {lowest:g} to "
+                                     f"{highest:g}{unit})")
+    return not low <= magnitude <= high
 
 
 def _parsed(text: str, key: str, value: object, unit: str):
@@ -87,10 +116,12 @@ def quantity(value: object, unit: str, key: str) -> float:
 
 def speed(value: object, key: str = "speed") -> float:
     """A finite speed in rad/s from a number (rad/s) or a string with a unit (``"7200 rpm"``, ``"754 rad/s"``,
-    ``"120 Hz"``: hertz are revolutions per second, 2π rad/s each)."""
+    ``"120 Hz"``: hertz are revolutions per second, 2π rad/s each); a magnitude far beyond
+    :data:`SPEED_PLAUSIBLE` is refused (:func:`refuse_far`): ``--speed 1e300`` overflowed the physics."""
     value_in_rad_s = _speed(value, key)
     if not math.isfinite(value_in_rad_s):
         raise InputError(key, value, "a speed must be finite (rad/s, or a string like '7200 rpm')")
+    refuse_far(value_in_rad_s, SPEED_PLAUSIBLE, key, value, "rad/s")
     return value_in_rad_s
 
 

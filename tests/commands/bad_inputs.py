@@ -133,6 +133,17 @@ MUTANTS = {  # name → (base file, edit) for mutations of arrays of tables
     "T_unb_phase_inf": (T, _set(["unbalance", 0, "phase_deg"], math.inf)),
     "T_unb_station": (T, _set(["unbalance", 0, "station"], "nowhere")),
     "T_segment_table": (T, _set(["segment"], {"length": 1.0})),
+    # issue 21: magnitudes near the float limits, two bearings on one station, a redefined built-in material
+    "T_seg_length_tiny": (T, _set(["segment", 0, "length"], 1e-300)),
+    "T_seg_length_huge": (T, _set(["segment", 0, "length"], 1e300)),
+    "T_seg_od_huge": (T, _set(["segment", 1, "outer_diameter"], 1e300)),
+    "T_mass_huge": (T, _set(["added_mass", 0, "mass"], 1e300)),
+    "T_polar_huge": (T, _set(["added_mass", 0, "polar"], 1e300)),
+    "T_unb_huge": (T, _set(["unbalance", 0, "magnitude"], 1e300)),
+    "T_brg_same_station": (T, _set(["bearing", 1, "station"], "bearing1")),
+    "T_mat_steel": (T, _set(["materials"], {"steel": {"youngs_modulus": 2.0e11, "density": 7850.0}})),
+    "T_mat_steel_nu": (T, _set(["materials"], {"steel": {"youngs_modulus": 2.1e11, "density": 7850.0,
+                                                         "poisson_ratio": 0.29}})),
 }
 
 # (class, argv, key the one-line error must name)
@@ -221,6 +232,12 @@ MUTANT_KEYS = {
     "T_mass_inf": "added_mass[0].mass", "T_polar_neg": "added_mass[0].polar", "T_mass_station": "added_mass[0].station",
     "T_unb_nan": "unbalance[0].magnitude", "T_unb_neg": "unbalance[0].magnitude",
     "T_unb_phase_inf": "unbalance[0].phase", "T_unb_station": "unbalance[0].station", "T_segment_table": "segment",
+    "T_seg_length_tiny": "segment[0].length = 1e-300: far outside the plausible range",
+    "T_seg_length_huge": "segment[0].length = 1e+300: far outside the plausible range",
+    "T_seg_od_huge": "segment[1].outer_diameter = 1e+300: far outside", "T_mass_huge": "added_mass[0].mass = 1e+300",
+    "T_polar_huge": "added_mass[0].polar = 1e+300", "T_unb_huge": "unbalance[0].magnitude = 1e+300",
+    "T_brg_same_station": "bearing[1].station = 'bearing1'", "T_mat_steel": "materials.steel",
+    "T_mat_steel_nu": "materials.steel",
 }
 for name, key in MUTANT_KEYS.items():
     _add("shaft-line file", key, "modes" if name != "T_no_bearings" else "runup", "{%s}" % name, "--no-progress"
@@ -338,12 +355,12 @@ for count in ("0", "-3", "x"):
 
 # --- resource guards (work and memory estimated before work starts) ----------------------------------------
 for argv in (["runup", "{J}", "--no-progress", "--set", "solver.step=1e-12"],
-             ["runup", "{J}", "--no-progress", "--set", "runup.speed_end=1e9"],
+             ["runup", "{J}", "--no-progress", "--set", "runup.speed_end=1e6"],
              ["runup", "{J}", "--no-progress", "--set", "runup.acceleration=1e-9"],
-             ["runup", "{J}", "--no-progress", "--set", "excitation.omega_ex=1e9", "--set", "excitation.eps=0.2"],
+             ["runup", "{J}", "--no-progress", "--set", "excitation.omega_ex=1e6", "--set", "excitation.eps=0.2"],
              ["runup", "{T}", "--no-progress", "--set", "solver.step=1e-12"],
              ["runup", "{T}", "--no-progress", "--set", "runup.acceleration=1e-9"],
-             ["floquet", "{J}", "--speed", "300", "--set", "excitation.omega_ex=1e-6", "--set", "excitation.eps=0.2"],
+             ["floquet", "{J}", "--speed", "300", "--set", "excitation.omega_ex=1e-3", "--set", "excitation.eps=0.2"],
              ["bearing", "{B}", "--no-progress", "--speed", "300", "--set", "grid.n_theta=1000000"],
              ["bearing", "{B}", "--no-progress", "--speed", "300", "--set", "grid.n_theta=100000",
               "--set", "grid.n_axial=100000"],
@@ -363,6 +380,48 @@ for command in (["stability", "{J}", "--speeds", "0:10:3", "--speeds", "0:20:3"]
                 ["runup", "{J}", "--history", "0.1", "--history", "0.2"],
                 ["modes", "{J}", "--out", "{NEW}.nc", "--out", "{NEW}2.nc"]):
     _add("option given twice", next(a for a in command if a.startswith("--")), *command)
+
+# --- issue 21: magnitudes far beyond a key's plausible range (more than 1e9 ×: no unit slip) are refused naming the
+# key and the range, in a file and on the command line (speeds: 0.001 to 1e6 rad/s) ----------------------------
+FAR = "far outside the plausible range"
+
+
+def _far(key: str, value: str) -> str:
+    """The start of the error line refusing ``key = value``: the key, the value as read, the words."""
+    shown = repr(value.strip('"')) if value.startswith('"') else repr(float(value))
+    return f"{key} = {shown}: {FAR}"
+
+
+for key, value in (("rotor.disc_mass", "1e300"), ("rotor.journal_mass", "1e300"), ("rotor.omega0", "1e300"),
+                   ("rotor.omega0", "1e-300"), ("rotor.omega0", '"1e300 rpm"'), ("rotor.unbalance_eccentricity", "1e300"),
+                   ("bearing.clearance", "1e-300"), ("bearing.clearance", "1e300"), ("runup.speed_end", "1e300"),
+                   ("excitation.omega_ex", "1e300"), ("operating.speed_max", "1e300")):
+    extra = ["--set", "operating.speed_min=0.0"] if key.startswith("operating") else []
+    _add("magnitude", _far(key, value), "modes", "{J}", "--set", f"{key}={value}", *extra)
+_add("magnitude", _far("runup.amplitude_limit", "1e-300"), "runup", "{J}", "--no-progress", "--set",
+     "runup.amplitude_limit=1e-300")
+for key, value in (("bearing.diameter", "1e300"), ("bearing.length", "1e-300"), ("bearing.viscosity", "1e300"),
+                   ("speeds.stop", "1e300"), ("pad_motion.speed", "1e300")):
+    _add("magnitude", _far(key, value), "bearing", "{B}", "--no-progress", "--set", f"{key}={value}")
+for argv, key in ((["response", "{J}", "--speeds", "0:1e300:10"], "--speeds"),
+                  (["stability", "{J}", "--speeds", "0:1e300:5"], "--speeds"),
+                  (["response", "{J}", "--speeds", "0:600:11", "--operating-range", "0:1e300"], "--operating-range"),
+                  (["floquet", "{J}", "--speed", "1e300", "--set", "excitation.eps=0.1"], "--speed"),
+                  (["floquet", "{J}", "--speed", "1e300 rpm", "--set", "excitation.eps=0.1"], "--speed"),
+                  (["bearing", "{B}", "--no-progress", "--speed", "1e300"], "--speed"),
+                  (["bearing", "{B}", "--no-progress", "--speeds", "100:1e300:3"], "--speeds"),
+                  (["map", "{J}", "--no-progress", "--out", "{NEW}.nc", "--omega-ex", "1000:1400:3", "--eps",
+                    "0.1:0.5:3", "--speed", "1e300"], "--speed")):
+    _add("magnitude", key, *argv)
+
+# --- issue 21: a geometry bearing's Reynolds grid is held to the film-cell limit when the model is loaded, before
+# any film is solved (it hung past the limit) --------------------------------------------------------------------
+FF = str(ROOT / "examples" / "ross_tutorial_fluid_film.toml")
+for grid, key in (("n_theta=100000, n_axial=100", "bearing[0].grid.n_theta = 100000: asks for 1e+07 film cells"),
+                  ("n_theta=72, n_axial=1000000", "bearing[0].grid.n_axial = 1000000"),
+                  ("n_theta=30000", "bearing[0].grid.n_theta = 30000")):  # braces doubled: argv is formatted
+    _add("resource guard", key, "modes", FF, "--set", f"bearing[0].grid={{{{{grid}}}}}")
+_add("resource guard", "bearing[1].grid.n_theta", "stability", FF, "--set", "bearing[1].grid.n_theta=100000")
 
 # --- files: model path, outputs -------------------------------------------------------------------------------
 for path, key in (("{DIR}", "model file"), ("{BIN}", "model file"), ("{NEW}.toml", "model file"),

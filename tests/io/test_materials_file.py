@@ -64,3 +64,44 @@ def test_material_and_disk_errors_name_the_key(change, key, fragment):
     with pytest.raises(InputError) as error:
         build(data)
     assert error.value.key == key and fragment in str(error.value)
+
+
+def test_a_built_in_material_is_not_redefined():
+    """Issue 21: ``[materials.steel]`` replaced the built-in steel silently for every ``material = "steel"``;
+    now it is refused naming the table, unless it restates the built-in's values exactly."""
+    data = copy.deepcopy(SI)
+    data["rotor"] = {"start": "left", "material": "steel"}
+    data["materials"] = {"steel": {"youngs_modulus": "200 GPa", "density": 7850.0}}
+    with pytest.raises(InputError) as error:
+        build(data)
+    assert error.value.key == "materials.steel" and "redefines the built-in material steel" in str(error.value)
+    steel = MATERIALS["steel"]
+    data["materials"] = {"steel": {"youngs_modulus": steel.youngs_modulus, "density": steel.density,
+                                   "poisson_ratio": steel.poisson_ratio}}
+    assert build(data).model.segments[0].youngs_modulus == steel.youngs_modulus
+
+
+def test_two_bearings_on_one_station_are_refused_naming_the_second():
+    """Issue 21: a second [[bearing]] at a station added to the first silently (the format has one per station)."""
+    data = copy.deepcopy(SI)
+    data["bearing"].append({"station": "left", "stiffness": [[1e7, 0], [0, 1e7]], "damping": [[1e3, 0], [0, 1e3]]})
+    with pytest.raises(InputError) as error:
+        build(data)
+    assert error.value.key == "bearing[2].station" and error.value.value == "left"
+    assert "bearing[0] is at this station already" in str(error.value)
+
+
+@pytest.mark.parametrize("change, key", [
+    (lambda d: d["segment"][0].update(length=1e-300), "segment[0].length"),
+    (lambda d: d["segment"][0].update(length="1e300 m"), "segment[0].length"),
+    (lambda d: d["added_mass"][0].update(mass=1e300), "added_mass[0].mass"),
+    (lambda d: d["runup"].update(speed_end=1e300), "runup.speed_end"),
+])
+def test_magnitudes_far_beyond_the_plausible_range_are_refused(change, key):
+    """Issue 21: more than 1e9 × beyond a key's plausible range (``x-plausible``) is an error naming the key and
+    the range; mildly outside stays a warning."""
+    data = copy.deepcopy(SI)
+    change(data)
+    with pytest.raises(InputError) as error:
+        build(data)
+    assert error.value.key == key and "far outside the plausible range" in error.value.allowed

@@ -225,7 +225,8 @@ def test_the_reference_has_a_row_for_every_key_with_its_unit_default_and_range()
     text = markdown()
     assert "| `eps` |  | `0` | number, in [0, 1) | stiffness modulation depth ε_K |" in text
     assert "| `youngs_modulus` | Pa | `2.1e11` | number, > 0 |" in text
-    assert "| `disc_mass` | kg | required | number, > 0 | disc mass m_d |" in text
+    assert ("| `disc_mass` | kg | required | number, > 0 | disc mass m_d (plausible 0.001 to 1e6 kg: outside, a warning; "
+            "beyond 1e-12 to 1e15 kg, an error) |") in text
     assert '| `extrapolate` |  | — | `"error"` \\| `"hold"` |' in text
     assert "### `[[bearing.pad]]`" in text and "### `[materials.NAME]`" in text
     assert text.count("### `[excitation]`") == 1  # shared sections once, for both model kinds

@@ -173,3 +173,25 @@ def test_example_files_load_on_every_kind_of_bearing():
     spec = load_model(ROOT / "examples" / "turbine.toml")
     assert spec.model.bearings[0].bearing.table_range == pytest.approx((32.0, 1600.0))
     assert math.isclose(spec.runup.speed_end, 5 * 319.4)
+
+
+def test_a_geometry_grid_above_the_film_cell_limit_is_refused_at_load(monkeypatch):
+    """Issue 21: a geometry bearing's grid was solved at load whatever its size (it hung); it is held to the
+    film-cell limit first, naming the grid key, and ``allow_large`` lifts the limit."""
+    from antiresonance.io import shaft_line_bearings
+    from antiresonance.io.limits import FILM_CELLS
+    from antiresonance.io.model_file import build as build_model
+
+    example = ROOT / "examples" / "ross_tutorial_fluid_film.toml"
+    data = tomllib.loads(example.read_text())
+    data["bearing"][0]["grid"] = {"n_theta": 100000, "n_axial": 100}
+
+    def solved(*args, **kwargs):
+        raise RuntimeError("solved")
+
+    monkeypatch.setattr(shaft_line_bearings, "cached_table", solved)
+    with pytest.raises(InputError) as error:
+        build_model(data, example.parent)
+    assert error.value.key == "bearing[0].grid.n_theta" and f"limit of {FILM_CELLS:.3g}" in error.value.allowed
+    with pytest.raises(RuntimeError, match="solved"):  # lifted: the table would be computed
+        build_model(data, example.parent, allow_large=True)

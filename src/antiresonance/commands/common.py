@@ -53,7 +53,7 @@ def load(args):
     from .guards import model_size
 
     check_outputs(args)
-    spec = load_model(args.model, args.overrides)
+    spec = load_model(args.model, args.overrides, allow_large=getattr(args, "allow_large", False))
     model_size(args, spec)
     return spec
 

@@ -10,7 +10,8 @@ need and keep a run within minutes and a few GiB on a workstation:
                                 ``h = 2π / (N ω_max)`` (``solver.points_per_period`` N,
                                 ω_max = max(Ω_end, H Ω_ex)) or the fixed ``solver.step``
 ``floquet_steps``   1e6         RK4 steps per excitation period of a Floquet monodromy
-``film_cells``      2e4         cells of the Reynolds grid, ``grid.n_theta × grid.n_axial``
+``film_cells``      2e4         cells of the Reynolds grid, ``grid.n_theta × grid.n_axial`` (also checked
+                                when a model file's geometry bearing is loaded)
 ``grid_points``     1e5         points of a map or a design grid (Ω_ex × ε)
 ``speeds``          1e6         speeds of a steady response or a speed table
 ``dof``             1000        degrees of freedom of an assembled model (dense n × n matrices,
@@ -24,13 +25,14 @@ from __future__ import annotations
 import math
 
 from ..errors import InputError
+from ..io.limits import FILM_CELLS, LARGE, require_film_cells
 
-LIMITS = {"runup_steps": 1e8, "floquet_steps": 1e6, "film_cells": 2e4, "grid_points": 1e5, "speeds": 1e6,
+LIMITS = {"runup_steps": 1e8, "floquet_steps": 1e6, "film_cells": FILM_CELLS, "grid_points": 1e5, "speeds": 1e6,
           "dof": 1000, "saved_values": 1e8}
 WHAT = {"runup_steps": "integration steps", "floquet_steps": "RK4 steps per excitation period",
         "film_cells": "film cells", "grid_points": "grid points", "speeds": "speeds",
         "dof": "degrees of freedom", "saved_values": "saved values"}
-KNOB = "--allow-large"
+KNOB = LARGE
 
 
 def add_argument(parser) -> None:
@@ -98,8 +100,7 @@ def speeds(args, count: float, key: str, value: object) -> None:
 
 
 def film_cells(args, grid) -> None:
-    cells = float(grid.n_theta) * float(grid.n_axial)
-    key = "grid.n_theta" if grid.n_theta >= grid.n_axial else "grid.n_axial"
-    check(args, "film_cells", cells, key, getattr(grid, key.split(".")[1]),
-          f" ({grid.n_theta} × {grid.n_axial})")
+    """A bearing file's ``[grid]`` (a shaft-line geometry bearing's is checked when its model is loaded, by the
+    same :func:`~antiresonance.io.limits.require_film_cells`)."""
+    require_film_cells(grid, "grid", getattr(args, "allow_large", False))
 

@@ -10,6 +10,7 @@
 ``jeffcott_file``   the ``jeffcott`` model type's sections
 ``shaft_line_file`` the ``shaft_line`` model type's sections
 ``bearing_file``    bearing files (Reynolds geometry, load, grid, speeds, pad motion)
+``limits``          the resource limits model loading shares with the commands (film cells)
 ``ross_file``       rotor files saved by ROSS (2.3, 3.x) read into shaft_line model data, and back to ROSS
 ``results``         JSON, NetCDF and figures, written atomically, with provenance
 ==================  =========================================================================================

@@ -11,6 +11,11 @@ from ..solvers.step_rule import StepControl
 from .model_spec import ModelSpec
 from .schema import Key, check_section, section, under
 
+MASS = (1e-3, 1e6)  # kg: a gram to a thousand tonnes
+INERTIA = (1e-6, 1e6)  # kg·m²
+ECCENTRICITY = (1e-9, 1e-2)  # m: a mass-centre offset
+UNBALANCE = (1e-9, 10.0)  # kg·m
+ORBIT = (1e-7, 1.0)  # m: an orbit radius at which a run-up stops
 EXCITATION = {
     "eps": Key("number", "stiffness modulation depth ε_K", 0.0, bounds="[0, 1)"),
     "eps_c": Key("number", "damping modulation depth ε_C; default = eps", None, bounds="[0, 1)"),
@@ -25,7 +30,7 @@ RUNUP = {
     "speed_end": Key("speed", "run-up end speed (> speed_start)", None, required=True),
     "acceleration": Key("number", "angular acceleration Ω̇", None, unit="rad/s**2", bounds="> 0", required=True),
     "amplitude_limit": Key("number", "orbit radius at which the run stops as failed, e.g. the bearing clearance",
-                           None, unit="m", bounds="> 0"),
+                           None, unit="m", plausible=ORBIT, bounds="> 0"),
 }
 SOLVER = {
     "points_per_period": Key("number", "RK4 steps per period of the fastest oscillation", 16.0, bounds="≥ 8"),

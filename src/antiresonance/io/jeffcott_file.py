@@ -29,8 +29,9 @@ from .model_spec import ModelSpec
 from .schema import Key, check_sections, section, under
 
 ROTOR = {
-    "disc_mass": Key("number", "disc mass m_d", unit="kg", bounds="> 0", required=True),
-    "journal_mass": Key("number", "journal mass m_j at each end", unit="kg", bounds="> 0", required=True),
+    "disc_mass": Key("number", "disc mass m_d", unit="kg", plausible=common.MASS, bounds="> 0", required=True),
+    "journal_mass": Key("number", "journal mass m_j at each end", unit="kg", plausible=common.MASS, bounds="> 0",
+                        required=True),
     "shaft_stiffness": Key("number", "shaft stiffness k (or omega0, or youngs_modulus + length + diameter)",
                            unit="N/m", bounds="> 0"),
     "omega0": Key("speed", "rigid-support natural frequency Ω0: k = m_d Ω0²", bounds="> 0"),
@@ -38,7 +39,8 @@ ROTOR = {
                           bounds="> 0"),
     "length": Key("number", "bearing span L", unit="m", plausible=(1e-3, 100.0), bounds="> 0"),
     "diameter": Key("number", "shaft diameter D", unit="m", plausible=(1e-3, 10.0), bounds="> 0"),
-    "unbalance_eccentricity": Key("number", "disc mass-centre offset δ", 0.0, unit="m", bounds="≥ 0"),
+    "unbalance_eccentricity": Key("number", "disc mass-centre offset δ", 0.0, unit="m",
+                                  plausible=common.ECCENTRICITY, bounds="≥ 0"),
 }
 BEARING = {
     "stiffness": Key("matrix", "K of one bearing, [[yy, yz], [zy, zz]] (or stiffness_relative)", unit="N/m"),
@@ -88,8 +90,9 @@ def _bearing(bearing: dict, k: float) -> LinearBearing:
                          error.allowed) from None
 
 
-def build_jeffcott(data: dict, base: Path) -> ModelSpec:
-    """The jeffcott model of a parsed file (``base``: unused, a jeffcott file names no other file)."""
+def build_jeffcott(data: dict, base: Path, allow_large: bool = False) -> ModelSpec:
+    """The jeffcott model of a parsed file (``base``, ``allow_large``: unused, a jeffcott file names no other file
+    and computes nothing at load)."""
     values = check_sections(data, SECTIONS)
     rotor = values["rotor"]
     k = _shaft_stiffness(rotor)

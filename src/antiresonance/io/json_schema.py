@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import math
 
+from ..units import FAR, far_range
 from . import bearing_file, jeffcott_file, shaft_line_file
 from .schema import Key, unit_text
 
@@ -140,7 +141,9 @@ def _description(key: Key) -> str:
     if key.defaults_from is not None:
         text += f"; each key not given is taken from [{key.defaults_from}]"
     if key.plausible is not None:
-        text += f"; plausible {key.plausible[0]:g} to {key.plausible[1]:g} {unit} (outside: a warning)".rstrip()
+        low, high = far_range(key.plausible)
+        text += (f"; plausible {key.plausible[0]:g} to {key.plausible[1]:g} {unit} (outside: a warning; beyond "
+                 f"{low:g} to {high:g} {unit}: an error)").replace("  ", " ").replace(" )", ")")
     return text
 
 
@@ -158,7 +161,8 @@ def markdown(kinds=tuple(LAYOUTS)) -> str:
              "Conventions: SI units. A key with a unit also takes a quantity string (`\"50 mm\"`, `\"211 GPa\"`, "
              "`\"0.03 Pa*s\"`); a speed is a number in rad/s or a string with a unit (`\"7200 rpm\"`, `\"120 Hz\"`: "
              "revolutions per second); angles carry `_deg`. Unknown keys and sections are errors; a value outside "
-             "*allowed* is an error naming the key, one outside its plausible range a warning. "
+             "*allowed* is an error naming the key, one outside its plausible range a warning, one more than "
+             f"{_short(FAR)}× beyond it an error naming the key and the range. "
              "`--set KEY=VALUE` overrides any key before validation. What couples keys (exactly one of two, "
              "one speed above another) is said under *meaning* and checked when the file is read.", ""]
     models = [kind for kind in kinds if kind != "bearing"]
@@ -266,8 +270,10 @@ def _allowed(key: Key) -> str:
 def _meaning(key: Key) -> str:
     text = _cell(key.help)
     if key.plausible is not None:
-        text += (f" (plausible {_short(key.plausible[0])} to {_short(key.plausible[1])} {unit_text(key.unit)}: "
-                 "outside, a warning)")
+        low, high = far_range(key.plausible)
+        unit = unit_text(key.si_unit)
+        text += (f" (plausible {_short(key.plausible[0])} to {_short(key.plausible[1])} {unit}: outside, a warning; "
+                 f"beyond {_short(low)} to {_short(high)} {unit}, an error)").replace(" :", ":").replace(" ,", ",")
     return text
 
 

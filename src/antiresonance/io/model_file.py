@@ -19,15 +19,17 @@ from .schema import check_section
 from .toml_input import apply_overrides, read_toml
 
 
-def build(data: dict, base: str | Path = ".") -> ModelSpec:
-    """Validate a parsed model file and build its model; files it names are relative to ``base``."""
+def build(data: dict, base: str | Path = ".", allow_large: bool = False) -> ModelSpec:
+    """Validate a parsed model file and build its model; files it names are relative to ``base``;
+    ``allow_large`` lifts the limit on what loading computes (a geometry bearing's film cells)."""
     model = check_section(data.get("model"), MODEL, "model")
     kind = model["type"]
     if kind not in BUILDERS:
         raise InputError("model.type", kind, f"must be one of {', '.join(sorted(BUILDERS))}")
-    return BUILDERS[kind](data, Path(base))
+    return BUILDERS[kind](data, Path(base), allow_large=allow_large)
 
 
-def load_model(path: str | Path, overrides: list[str] = ()) -> ModelSpec:
-    """Read, override, validate and build a model file (files it names are relative to its folder)."""
-    return build(apply_overrides(read_toml(path), list(overrides)), Path(path).parent)
+def load_model(path: str | Path, overrides: list[str] = (), allow_large: bool = False) -> ModelSpec:
+    """Read, override, validate and build a model file (files it names are relative to its folder;
+    ``allow_large``: :func:`build`)."""
+    return build(apply_overrides(read_toml(path), list(overrides)), Path(path).parent, allow_large)

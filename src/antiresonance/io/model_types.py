@@ -4,14 +4,14 @@ Adding a model type to the files is one builder module (``io/<type>_file.py``) a
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import Callable
 
 from .jeffcott_file import build_jeffcott
 from .model_spec import ModelSpec
 from .shaft_line_file import build_shaft_line
 
-BUILDERS: dict[str, Callable[[dict, Path], ModelSpec]] = {  # (parsed file, folder its paths are relative to)
+# (parsed file, folder its paths are relative to, allow_large= keyword: lift the limit on what loading computes)
+BUILDERS: dict[str, Callable[..., ModelSpec]] = {
     "jeffcott": build_jeffcott,
     "shaft_line": build_shaft_line,
 }

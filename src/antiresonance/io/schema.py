@@ -8,7 +8,9 @@ key path; what couples several keys is checked where the values are used, by the
 errors the loader places under the section's name.  A key with a ``unit`` takes a number in that SI unit or a
 quantity string (``"50 mm"``, :func:`antiresonance.units.quantity`); a value outside its ``plausible`` range is
 accepted with an :class:`ImplausibleValue` warning naming the key (``youngs_modulus = 211`` is 211 Pa, not
-211 GPa).  The same declarations give the JSON Schema and the reference of the files
+211 GPa), one more than :data:`~antiresonance.units.FAR` (10⁹) times beyond it is an error naming the key, the
+value and the range (``disc_mass = 1e300``, ``length = 1e-300``: no unit slip, and they overflow the physics).
+Every speed key's plausible range is :data:`~antiresonance.units.SPEED_PLAUSIBLE`.  The same declarations give the JSON Schema and the reference of the files
 (:mod:`antiresonance.io.json_schema`).
 """
 
@@ -21,7 +23,7 @@ from dataclasses import KW_ONLY, dataclass
 from typing import Any, Callable
 
 from ..errors import InputError, InputWarning
-from ..units import EXAMPLES, quantity, speed
+from ..units import EXAMPLES, SPEED_PLAUSIBLE, quantity, refuse_far, speed
 
 
 class ImplausibleValue(InputWarning):
@@ -80,7 +82,9 @@ class Key:
     column), ``geometry`` (a file name or an inline table of ``keys``), or a table of ``keys``: ``section``,
     ``tables`` (an array of tables), ``named`` (tables by name); the last four are handed to the reader as
     written.  ``help`` names its meaning; ``unit`` (SI, a pint expression) lets a number, or each entry of a list
-    or matrix, be a quantity string; ``plausible`` = (low, high) in that unit warns outside; ``bounds`` (an
+    or matrix, be a quantity string; ``plausible`` = (low, high) in that unit warns outside and refuses more than
+    :data:`~antiresonance.units.FAR` × outside (a speed's default: :data:`~antiresonance.units.SPEED_PLAUSIBLE`
+    rad/s); ``bounds`` (an
     :func:`interval`, SI) is what the reader accepts, of a number or of each entry of a list; ``choices`` the
     strings allowed; ``required`` a key without which the section is refused (a ``tables`` key: at least one
     table); ``size`` the number of entries of a list; ``defaults_from`` the section whose values a ``section``
@@ -102,6 +106,8 @@ class Key:
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
             raise ValueError(f"unknown key kind {self.kind!r}")
+        if self.kind == "speed" and self.plausible is None:
+            object.__setattr__(self, "plausible", SPEED_PLAUSIBLE)
         self.interval  # a malformed interval fails where it is declared
 
     @property
@@ -254,7 +260,7 @@ def check_section(data: Any, keys: dict[str, Key], path: str) -> dict[str, Any]:
         if name in data:
             out[name] = _CONVERTERS[key.kind](data[name], where, key)
             _check_bounds(out[name], where, key)
-            warn_implausible(out[name], key, where)
+            check_plausible(out[name], key, where)
         elif key.required:
             raise InputError(where, None, "required: " + key.help)
         else:
@@ -262,20 +268,21 @@ def check_section(data: Any, keys: dict[str, Key], path: str) -> dict[str, Any]:
     return out
 
 
-def warn_implausible(value, key: Key, path: str) -> None:
-    """An :class:`ImplausibleValue` warning when ``value`` (a number, or any entry's magnitude) is outside
-    ``key.plausible``."""
-    if key.plausible is None or not isinstance(value, (int, float, list)):
+def check_plausible(value, key: Key, path: str) -> None:
+    """Refuse ``value`` (a number, or any entry's magnitude) more than :data:`~antiresonance.units.FAR` times
+    beyond ``key.plausible`` (:func:`~antiresonance.units.refuse_far`), and warn (:class:`ImplausibleValue`) when
+    it is outside it."""
+    if key.plausible is None or isinstance(value, bool) or not isinstance(value, (int, float, list)):
         return
     low, high = key.plausible
+    unit = unit_text(key.si_unit)
     rows = value if isinstance(value, list) else [value]
-    for v in (abs(v) for row in rows for v in (row if isinstance(row, list) else [row])):
-        if math.isfinite(v) and v != 0.0 and not low <= v <= high:
-            warnings.warn(f"{path} = {value!r}: outside the plausible range {low:g} to {high:g} "
-                          f"{unit_text(key.unit)} (SI units; give a unit as a string, e.g. "
-                          f"{EXAMPLES.get(key.unit, repr('1 ' + unit_text(key.unit)))})".replace("  ", " "),
-                          ImplausibleValue, stacklevel=2)
-            return
+    entries = [v for row in rows for v in (row if isinstance(row, list) else [row])]
+    outside = [refuse_far(v, key.plausible, path, value, unit) for v in entries]
+    if any(outside):
+        example = EXAMPLES.get(key.si_unit, repr("1 " + unit))
+        warnings.warn(f"{path} = {value!r}: outside the plausible range {low:g} to {high:g} {unit} (SI units; "
+                      f"give a unit as a string, e.g. {example})".replace("  ", " "), ImplausibleValue, stacklevel=2)
 
 
 def check_sections(data: dict, layout: dict[str, Key]) -> dict[str, Any]:

@@ -54,6 +54,7 @@ from . import bearing_file
 from .bearing_cache import cached_table
 from .bearing_table import read_bearing_table
 from .common_sections import EXCITATION
+from .limits import require_film_cells
 from .schema import Key, check_section, under
 
 SOURCES = ("coefficients", "stiffness", "table", "geometry")
@@ -88,8 +89,10 @@ GEOMETRY_ONLY = ("load", "speeds", "grid")
 LOW_SPEED_FRACTION = 1 / 200  # default first speed of a geometry's table on a run from rest, × its last speed
 
 
-def _geometry(item: dict, values: dict, path: str, base: Path, run: tuple[float, float]) -> SpeedTable:
-    """The Reynolds table of a ``geometry`` bearing over the run's speeds, from the cache when it is there."""
+def _geometry(item: dict, values: dict, path: str, base: Path, run: tuple[float, float],
+              allow_large: bool = False) -> SpeedTable:
+    """The Reynolds table of a ``geometry`` bearing over the run's speeds, from the cache when it is there; a grid
+    above the film-cell limit is refused first (:func:`~antiresonance.io.limits.require_film_cells`)."""
     given = item["geometry"]
     key = f"{path}.geometry"
     if isinstance(given, str):
@@ -98,9 +101,11 @@ def _geometry(item: dict, values: dict, path: str, base: Path, run: tuple[float,
         except InputError as error:
             raise InputError(key, given, f"{error.key} = {error.value!r}: {error.allowed}") from None
         geometry, load, grid = spec.bearing, spec.load, spec.grid
+        grid_key = None  # the bearing file's own [grid]: its error is placed under the geometry key
     else:
         geometry = bearing_file.build_bearing(check_section(given, bearing_file.BEARING, key), values["name"], key)
         load, grid = None, Grid()
+        grid_key = f"{path}.grid"
     if values["load"] is not None:
         load = values["load"]
     if load is None:
@@ -108,6 +113,13 @@ def _geometry(item: dict, values: dict, path: str, base: Path, run: tuple[float,
     load = load_vector(load, f"{path}.load")
     if "grid" in item:
         grid = under(f"{path}.grid", Grid, **check_section(item["grid"], bearing_file.GRID, f"{path}.grid"))
+        grid_key = f"{path}.grid"
+    try:
+        require_film_cells(grid, grid_key or "grid", allow_large)
+    except InputError as error:
+        if grid_key:
+            raise
+        raise InputError(key, given, f"{error.key} = {error.value!r}: {error.allowed}") from None
     speeds = check_section(item.get("speeds"), SPEEDS, f"{path}.speeds")
     stop = run[1] if speeds["stop"] is None else speeds["stop"]
     start = speeds["start"]
@@ -119,8 +131,8 @@ def _geometry(item: dict, values: dict, path: str, base: Path, run: tuple[float,
     return table, geometry.clearance
 
 
-def _source(item: dict, values: dict, path: str, base: Path,
-            run: tuple[float, float]) -> tuple[str, object, float | None]:
+def _source(item: dict, values: dict, path: str, base: Path, run: tuple[float, float],
+            allow_large: bool = False) -> tuple[str, object, float | None]:
     """(the key that gives it, the bearing, its clearance) of one ``[[bearing]]``: exactly one of
     :data:`SOURCES`; the clearance is the ``clearance`` key's, else a geometry's own, else None."""
     given = [key for key in SOURCES if key in item]
@@ -152,24 +164,33 @@ def _source(item: dict, values: dict, path: str, base: Path,
     if source == "table":
         table = read_bearing_table(base / values["table"], values["extrapolate"] or "error", f"{path}.table")
     else:
-        table, own = _geometry(item, values, path, base, run)
+        table, own = _geometry(item, values, path, base, run, allow_large)
         clearance = own if clearance is None else clearance
     return source, table if table.name and not values["name"] else replace(table, name=name), clearance
 
 
-def station_bearings(data: dict, base: Path, run: tuple[float, float]) -> list[tuple]:
+def station_bearings(data: dict, base: Path, run: tuple[float, float], allow_large: bool = False) -> list[tuple]:
     """(station, bearing, own excitation section or None, clearance or None) of each ``[[bearing]]`` of ``data``
     (files relative to ``base``; a geometry's table computed over the run's speeds ``run`` = (start, end)).  Its
     speed range is checked where speeds are used (a table refuses a speed outside it, a run-up its range:
     :meth:`~antiresonance.models.shaft_line.ShaftLine.require_speeds`), not here.  An own
-    excitation section is the bearing's ``[bearing.excitation]`` over the model's ``[excitation]``."""
+    excitation section is the bearing's ``[bearing.excitation]`` over the model's ``[excitation]``.  One
+    ``[[bearing]]`` per station: a second at a station is refused naming its ``station`` key (stacked bearings
+    would add up silently; a file says what one bearing at a station is).  ``allow_large`` lifts the film-cell
+    limit of a geometry's grid."""
     items = data.get("bearing") or []
     default = data.get("excitation") if isinstance(data.get("excitation"), dict) else {}
-    out = []
+    out, first = [], {}
     for k, item in enumerate(items):
         path = f"bearing[{k}]"
         values = check_section(item, BEARING, path)
-        source, bearing, clearance = _source(item, values, path, base, run)
+        station = values["station"]
+        if station in first:
+            raise InputError(f"{path}.station", station, f"bearing[{first[station]}] is at this station already: "
+                                                         "one [[bearing]] per station (give its combined "
+                                                         "coefficients in one)")
+        first[station] = k
+        source, bearing, clearance = _source(item, values, path, base, run, allow_large)
         out.append((values["station"], bearing, {**default, **item["excitation"]} if "excitation" in item else None,
                     clearance))
     return out

@@ -90,11 +90,13 @@ SEGMENT = {
     "end": Key("string", "name of the station at the right end (named stations are outputs)", ""),
 }
 ADDED_MASS = {"station": Key("string", "station name", required=True),
-              "mass": Key("number", "mass", unit="kg", bounds="≥ 0", required=True),
-              "polar": Key("number", "polar moment of inertia", 0.0, "kg*m**2", bounds="≥ 0"),
-              "diametral": Key("number", "diametral moment of inertia", 0.0, "kg*m**2", bounds="≥ 0")}
+              "mass": Key("number", "mass", unit="kg", plausible=common.MASS, bounds="≥ 0", required=True),
+              "polar": Key("number", "polar moment of inertia", 0.0, "kg*m**2", common.INERTIA, bounds="≥ 0"),
+              "diametral": Key("number", "diametral moment of inertia", 0.0, "kg*m**2", common.INERTIA,
+                               bounds="≥ 0")}
 UNBALANCE = {"station": Key("string", "station name", required=True),
-             "magnitude": Key("number", "unbalance m·e", unit="kg*m", bounds="≥ 0", required=True),
+             "magnitude": Key("number", "unbalance m·e", unit="kg*m", plausible=common.UNBALANCE, bounds="≥ 0",
+                              required=True),
              "phase_deg": Key("number", "angular position at φ = 0, degrees", 0.0)}
 MATERIAL = {"youngs_modulus": Key("number", "E", None, "Pa", (1e9, 1e12), bounds="> 0", required=True),
             "density": Key("number", "ρ", None, "kg/m**3", (500.0, 25000.0), bounds="> 0", required=True),
@@ -103,7 +105,7 @@ MATERIAL_KEYS = tuple(MATERIAL)
 DISK = {"station": Key("string", "station name", required=True),
         "outer_diameter": Key("number", "outer diameter D", unit="m", plausible=(1e-3, 10.0), bounds="> 0",
                               required=True),
-        "inner_diameter": Key("number", "bore d (< outer_diameter)", 0.0, "m", bounds="≥ 0"),
+        "inner_diameter": Key("number", "bore d (< outer_diameter)", 0.0, "m", (1e-3, 10.0), bounds="≥ 0"),
         "width": Key("number", "axial width w", unit="m", plausible=(1e-4, 10.0), bounds="> 0", required=True),
         "material": Key("string", "material (default the rotor's)"),
         "density": Key("number", "ρ (instead of a material)", None, "kg/m**3", (500.0, 25000.0), bounds="> 0")}
@@ -111,7 +113,8 @@ SECTIONS = {**common.SHARED, "rotor": section("the shaft line's defaults and opt
             "segment": tables("a uniform shaft segment joining the previous station to the station named `end`",
                               SEGMENT, required=True),
             "materials": Key("named", "own materials beside the built-in ones (steel, stainless_steel, cast_iron, "
-                                      "aluminium, titanium), named by any material key", keys=MATERIAL),
+                                      "aluminium, titanium; a built-in name only with its exact values), named "
+                                      "by any material key", keys=MATERIAL),
             "disk": tables("a rigid disk from its geometry (m, Ip, Id)", DISK),
             "added_mass": tables("a rigid mass at a station", ADDED_MASS),
             "bearing": tables("a bearing at a station: exactly one of stiffness + damping, table, coefficients, "
@@ -127,11 +130,22 @@ def _rows(data, name: str) -> list[dict]:
 
 
 def materials(data: dict) -> dict[str, Material]:
-    """The built-in materials and the ``[materials.NAME]`` tables of a checked file (:func:`check_sections`)."""
+    """The built-in materials and the ``[materials.NAME]`` tables of a checked file (:func:`check_sections`).
+
+    A table may not redefine a built-in material: ``[materials.steel]`` with other values is refused naming it
+    (every ``material = "steel"`` of the file, and of any file that copies the table, would silently change
+    meaning); one that restates a built-in's values exactly is accepted, as it changes nothing."""
     out = dict(MATERIALS)
     for name, table in (data.get("materials") or {}).items():
         values = check_section(table, MATERIAL, f"materials.{name}")
-        out[name] = under(f"materials.{name}", Material, name=name, **values)
+        material = under(f"materials.{name}", Material, name=name, **values)
+        builtin = MATERIALS.get(name)
+        if builtin is not None and material != builtin:
+            raise InputError(f"materials.{name}", table, f"redefines the built-in material {name} (E = "
+                                                         f"{builtin.youngs_modulus:g} Pa, ρ = {builtin.density:g} "
+                                                         f"kg/m³, ν = {builtin.poisson_ratio:g}): give it another "
+                                                         "name")
+        out[name] = material
     return out
 
 
@@ -170,10 +184,12 @@ def _station_bearing(station: str, bearing, own: dict | None, clearance: float |
     return StationBearing(station, bearing, None if own is None else common.excitation_section(own), clearance)
 
 
-def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | None = None) -> ShaftLine:
+def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | None = None,
+               allow_large: bool = False) -> ShaftLine:
     """The :class:`ShaftLine` of a parsed model file (sections ``rotor``, ``segment``, ``added_mass``,
     ``bearing``, ``unbalance``); files it names are relative to ``base``; ``run`` (rad/s, default the file's
-    ``[runup]``) is the speed range every bearing must cover."""
+    ``[runup]``) is the speed range a geometry bearing's table is computed over; ``allow_large`` lifts the
+    film-cell limit of its grid (:func:`~antiresonance.io.limits.require_film_cells`)."""
     layout = check_sections(data, SECTIONS)
     rotor = layout["rotor"]
     segment_rows = _rows(data, "segment")
@@ -196,7 +212,7 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
         run = (runup.speed_start, runup.speed_end)
     bearings = tuple(under(f"bearing[{k}]", _station_bearing, station=station, bearing=bearing, own=own,
                            clearance=clearance)
-                     for k, (station, bearing, own, clearance) in enumerate(station_bearings(data, base, run)))
+                     for k, (station, bearing, own, clearance) in enumerate(station_bearings(data, base, run, allow_large)))
     unbalances = [under(f"unbalance[{k}]", Unbalance, station=row["station"], magnitude=row["magnitude"],
                         phase=math.radians(row["phase_deg"]))
                   for k, row in enumerate(_rows(data, "unbalance"))]
@@ -206,10 +222,10 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
                      shear=rotor["shear_deformation"], output_names=rotor["outputs"] or ())
 
 
-def build_shaft_line(data: dict, base: Path) -> ModelSpec:
+def build_shaft_line(data: dict, base: Path, allow_large: bool = False) -> ModelSpec:
     """The shaft-line model of a parsed file; a bearing with its own ``[bearing.excitation]`` makes the run's
     law a :class:`~antiresonance.bearings.periodic.BearingExcitations`."""
-    model = shaft_line(data, base)
+    model = shaft_line(data, base, allow_large=allow_large)
     default = common.excitation_section(data.get("excitation"))
     if not any(b.excitation is not None for b in model.bearings):
         return common.model_spec("shaft_line", model, data)

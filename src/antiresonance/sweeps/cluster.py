@@ -18,8 +18,9 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
     :data:`CONNECT_TIMEOUT` s for it to answer, otherwise to a LocalCluster started in this process with
     ``workers`` ≥ 1 worker processes (default one per core), one thread each (the kernels are single-threaded
     Numba), without the workers' statistical profiler (it samples every task's stack every 10 ms, CPU the
-    sweep's own tasks need when there is one worker per core), their logs below errors silenced (a task
-    cancelled by a stop is no warning).  Closed on exit, within :data:`CLOSE_TIMEOUT` s per step.  Never the
+    sweep's own tasks need when there is one worker per core), Dask's logs below errors silenced here and below
+    critical in the workers (a task cancelled by a stop is no warning, a worker's heartbeat to the scheduler a
+    stop has closed no traceback: :func:`_quiet_worker_logs`).  Closed on exit, within :data:`CLOSE_TIMEOUT` s per step.  Never the
     process's default client: the tasks are submitted to it explicitly, and a default client (even one whose
     connection failed) would make every later NetCDF write of the process take a lock from that scheduler."""
     require(workers is None or (isinstance(workers, int) and workers >= 1), "--workers", workers,
@@ -46,15 +47,17 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
         return
     count = workers or os.cpu_count() or 1
     with dask.config.set({"distributed.worker.profile.enabled": False}), _quiet_logs():
-        with _sigint_blocked():  # inherited by the worker processes started here
-            cluster = LocalCluster(n_workers=count, threads_per_worker=1, processes=True, dashboard_address=None,
-                                   silence_logs=logging.ERROR)
-        client = None
-        try:
+        cluster = client = None
+        try:  # a SIGINT that came while the workers started is raised as the block lifts: the cluster is closed
+            with _sigint_blocked():  # inherited by the worker processes started here
+                cluster = LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
+                                       dashboard_address=None, silence_logs=logging.ERROR)
             client = Client(cluster, set_as_default=False)
+            client.run(_quiet_worker_logs)
             yield client
         finally:
-            _close(client, cluster)
+            if cluster is not None:
+                _close(client, cluster)
 
 
 def _close_unfinished(error: BaseException, client_type) -> None:
@@ -132,14 +135,26 @@ def _sigint_blocked():
         signal.pthread_sigmask(signal.SIG_SETMASK, previous)
 
 
+LOGGERS = ("distributed", "distributed.nanny", "distributed.worker", "distributed.scheduler", "distributed.core")
+
+
+def _quiet_worker_logs() -> None:
+    """Run in each worker process as the cluster starts: Dask's loggers there below critical silenced.  A worker
+    still running a task when the sweep stops (Ctrl-C) and closes the cluster finds the scheduler gone at its
+    next heartbeat and logged a ``CommClosedError`` traceback before the one "interrupted" line (``silence_logs``
+    reaches only the nanny's logger there).  What goes wrong in a worker reaches the sweep anyway: a task's error
+    as its exception, a worker lost through the scheduler and nanny of this process."""
+    for name in LOGGERS:
+        logging.getLogger(name).setLevel(logging.CRITICAL)
+
+
 @contextmanager
 def _quiet_logs():
     """Dask's warnings about workers and connections closing (a sweep interrupted or ended) and about its
     dashboard port being taken (another cluster on this machine) silenced."""
     import warnings
 
-    loggers = [logging.getLogger(name) for name in ("distributed", "distributed.nanny", "distributed.worker",
-                                                    "distributed.scheduler", "distributed.core")]
+    loggers = [logging.getLogger(name) for name in LOGGERS]
     levels = [logger.level for logger in loggers]
     for logger in loggers:
         logger.setLevel(logging.ERROR)
