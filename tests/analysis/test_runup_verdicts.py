@@ -148,3 +148,14 @@ def test_the_whirl_of_a_growing_motion_is_measured_without_the_unbalance_respons
     assert rate == pytest.approx(sigma, rel=0.05)
     unfiltered, _ = measured_whirl(recorder, t.size, 0, 13.0)
     assert abs(unfiltered) > 500.0  # without the forced part removed: the unbalance response's frequency
+
+
+def test_growth_words_never_print_inf():
+    """Issue 21's adversarial class "inf printed in results": a growth from a zero amplitude, or over no time,
+    is said in words (the JSON copy is already null)."""
+    from antiresonance.analysis.transient.driver import growth_words
+
+    assert growth_words(3.5, 0.25, (100.0, 120.0)) == ("amplitude grew ×3.5 between Ω = 100.0 and 120.0 rad/s "
+                                                       "(growth rate 0.25 1/s)")
+    text = growth_words(float("inf"), float("inf"), (100.0, 120.0))
+    assert "inf" not in text and "from zero" in text and "not measurable" in text

@@ -288,6 +288,14 @@ def forced_frequencies(runup: RunUp, excitation, t: np.ndarray) -> np.ndarray:
     return np.stack(columns + [-c for c in columns], axis=1)
 
 
+def growth_words(factor: float, rate: float, speed) -> str:
+    """"amplitude grew ×F between Ω = A and B rad/s (growth rate R 1/s)", in words where F or R is not finite
+    (a run that grew from a zero amplitude, or over no time): a result never prints inf."""
+    by = f"×{factor:.3g}" if math.isfinite(factor) else "from zero (no earlier amplitude to compare with)"
+    pace = f"growth rate {rate:.3g} 1/s" if math.isfinite(rate) else "growth rate not measurable over this span"
+    return f"amplitude grew {by} between Ω = {speed[0]:.1f} and {speed[1]:.1f} rad/s ({pace})"
+
+
 def measured_whirl(recorder, steps: int, station: int, t_begin: float, forced=None) -> tuple[float, float]:
     r"""(frequency ω in rad/s, growth rate σ in 1/s) of the dominant free motion w = y + iz at ``station`` in
     the ring's samples after ``t_begin`` (at least the last 256, at most the last 2048).
@@ -378,8 +386,7 @@ def _verdict(stepper, excitation, runup, recorder, steps, steady, times, envelop
     growth = {"speed_begin_rad_s": float(speed[0]), "speed_end_rad_s": running, "factor": _finite(factor),
               "growth_rate_per_s": _finite(rate), "frequency_rad_s": _finite(frequency),
               "station": stepper.station_names[station] if stepper.station_names else ""}
-    grew = (f"amplitude grew ×{factor:.3g} between Ω = {speed[0]:.1f} and {speed[1]:.1f} rad/s"
-            f" (growth rate {rate:.3g} 1/s)")
+    grew = growth_words(factor, rate, speed)
     stable_step = stepper.stable_step(excitation)
     if h > stable_step * (1 + 1e-9):
         return "numerical", (
