@@ -104,7 +104,6 @@ def test_outside_its_speed_range_a_table_is_an_error_naming_it_when_an_analysis_
     ({"coefficients": [ROW], "extrapolate": "linear"}, "bearing[0].extrapolate", "error, hold"),
     ({"stiffness": K, "damping": C, "extrapolate": "hold"}, "bearing[0].extrapolate", "every speed"),
     ({"table": "b.txt"}, "bearing[0].table", ".nc or .csv"),
-    ({"geometry": GEOMETRY}, "bearing[0].load", "required with an inline geometry"),
     ({"geometry": {**GEOMETRY, "clearance": -1.0}, "load": [-26e3, 0.0]}, "bearing[0].geometry.clearance", "> 0"),
     ({"geometry": "nowhere.toml"}, "bearing[0].geometry", "file not found"),
     ({"stiffness": K, "damping": C, "stifness": K}, "bearing[0].stifness", "unknown key"),
@@ -195,3 +194,30 @@ def test_a_geometry_grid_above_the_film_cell_limit_is_refused_at_load(monkeypatc
     assert error.value.key == "bearing[0].grid.n_theta" and f"limit of {FILM_CELLS:.3g}" in error.value.allowed
     with pytest.raises(RuntimeError, match="solved"):  # lifted: the table would be computed
         build_model(data, example.parent, allow_large=True)
+
+
+def test_a_geometry_bearing_without_a_load_carries_its_static_reaction(tmp_path):
+    """Issue 20 item 2: a geometry bearing with no ``load`` takes its station's static reaction under gravity
+    (``antiresonance static``; was: "bearing[0].load = None: required with an inline geometry").  The ROSS
+    tutorial rotor on plain bearings without its typed loads equals the same file with the two reactions
+    written in as loads."""
+    import re
+
+    from antiresonance.analysis.linear.static import STANDARD_GRAVITY
+    from antiresonance.analysis.methods import static_equilibrium
+    from antiresonance.io.model_file import load_model
+
+    source = (ROOT / "examples" / "ross_tutorial_fluid_film.toml").read_text()
+    bare = re.sub(r"^load = .*\n", "", source, flags=re.M)
+    assert "load =" not in bare
+    (tmp_path / "bare.toml").write_text(bare)
+    line = load_model(tmp_path / "bare.toml").model
+    reactions = {row["station"]: row["load_N"] for row in static_equilibrium(line, STANDARD_GRAVITY).bearings}
+    assert sum(load[0] for load in reactions.values()) == pytest.approx(-line.total_mass * STANDARD_GRAVITY)
+    written = bare
+    for station, load in reactions.items():
+        written = written.replace(f'station = "{station}"\n', f'station = "{station}"\nload = [{load[0]!r}, 0.0]\n')
+    (tmp_path / "written.toml").write_text(written)
+    explicit = load_model(tmp_path / "written.toml").model
+    for a, b in zip(line.bearings, explicit.bearings):
+        np.testing.assert_allclose(a.bearing.coefficients(150.0)[0], b.bearing.coefficients(150.0)[0], rtol=1e-12)

@@ -73,7 +73,9 @@ BEARING = {
                            "relative to the model file"),
     "geometry": Key("geometry", "a Reynolds geometry solved when the model is loaded (cached): a bearing file "
                                 "(.toml) or an inline table of its [bearing] keys", keys=bearing_file.BEARING),
-    "load": Key("list", "static load (W_y, W_z) on the journal (geometry; default the bearing file's [load])",
+    "load": Key("list", "static load (W_y, W_z) on the journal (geometry; default the bearing file's [load], else "
+                        "the station's static reaction under [rotor] gravity, 9.80665 m/s² where it is 0: "
+                        "'antiresonance static')",
                 unit="N", size=2),
     "speeds": Key("section", "speeds of a geometry's table", keys=SPEEDS),
     "grid": Key("section", "Reynolds grid of a geometry (default the bearing file's [grid])", keys=bearing_file.GRID),
@@ -90,9 +92,11 @@ LOW_SPEED_FRACTION = 1 / 200  # default first speed of a geometry's table on a r
 
 
 def _geometry(item: dict, values: dict, path: str, base: Path, run: tuple[float, float],
-              allow_large: bool = False) -> SpeedTable:
+              allow_large: bool = False, static_loads=None) -> SpeedTable:
     """The Reynolds table of a ``geometry`` bearing over the run's speeds, from the cache when it is there; a grid
-    above the film-cell limit is refused first (:func:`~antiresonance.io.limits.require_film_cells`)."""
+    above the film-cell limit is refused first (:func:`~antiresonance.io.limits.require_film_cells`).  Without a
+    ``load`` (the key's, else the bearing file's) the load is its station's static reaction under gravity,
+    ``static_loads()`` → station → (W_y, W_z) N."""
     given = item["geometry"]
     key = f"{path}.geometry"
     if isinstance(given, str):
@@ -108,6 +112,8 @@ def _geometry(item: dict, values: dict, path: str, base: Path, run: tuple[float,
         grid_key = f"{path}.grid"
     if values["load"] is not None:
         load = values["load"]
+    if load is None and static_loads is not None:
+        load = static_loads().get(values["station"])
     if load is None:
         raise InputError(f"{path}.load", None, "required with an inline geometry: " + BEARING["load"].help)
     load = load_vector(load, f"{path}.load")
@@ -132,7 +138,7 @@ def _geometry(item: dict, values: dict, path: str, base: Path, run: tuple[float,
 
 
 def _source(item: dict, values: dict, path: str, base: Path, run: tuple[float, float],
-            allow_large: bool = False) -> tuple[str, object, float | None]:
+            allow_large: bool = False, static_loads=None) -> tuple[str, object, float | None]:
     """(the key that gives it, the bearing, its clearance) of one ``[[bearing]]``: exactly one of
     :data:`SOURCES`; the clearance is the ``clearance`` key's, else a geometry's own, else None."""
     given = [key for key in SOURCES if key in item]
@@ -164,12 +170,13 @@ def _source(item: dict, values: dict, path: str, base: Path, run: tuple[float, f
     if source == "table":
         table = read_bearing_table(base / values["table"], values["extrapolate"] or "error", f"{path}.table")
     else:
-        table, own = _geometry(item, values, path, base, run, allow_large)
+        table, own = _geometry(item, values, path, base, run, allow_large, static_loads)
         clearance = own if clearance is None else clearance
     return source, table if table.name and not values["name"] else replace(table, name=name), clearance
 
 
-def station_bearings(data: dict, base: Path, run: tuple[float, float], allow_large: bool = False) -> list[tuple]:
+def station_bearings(data: dict, base: Path, run: tuple[float, float], allow_large: bool = False,
+                     static_loads=None) -> list[tuple]:
     """(station, bearing, own excitation section or None, clearance or None) of each ``[[bearing]]`` of ``data``
     (files relative to ``base``; a geometry's table computed over the run's speeds ``run`` = (start, end)).  Its
     speed range is checked where speeds are used (a table refuses a speed outside it, a run-up its range:
@@ -177,7 +184,8 @@ def station_bearings(data: dict, base: Path, run: tuple[float, float], allow_lar
     excitation section is the bearing's ``[bearing.excitation]`` over the model's ``[excitation]``.  One
     ``[[bearing]]`` per station: a second at a station is refused naming its ``station`` key (stacked bearings
     would add up silently; a file says what one bearing at a station is).  ``allow_large`` lifts the film-cell
-    limit of a geometry's grid."""
+    limit of a geometry's grid; ``static_loads`` (a callable: station → (W_y, W_z) N) gives a geometry without
+    a ``load`` its static reaction."""
     items = data.get("bearing") or []
     default = data.get("excitation") if isinstance(data.get("excitation"), dict) else {}
     out, first = [], {}
@@ -190,7 +198,7 @@ def station_bearings(data: dict, base: Path, run: tuple[float, float], allow_lar
                                                          "one [[bearing]] per station (give its combined "
                                                          "coefficients in one)")
         first[station] = k
-        source, bearing, clearance = _source(item, values, path, base, run, allow_large)
+        source, bearing, clearance = _source(item, values, path, base, run, allow_large, static_loads)
         out.append((values["station"], bearing, {**default, **item["excitation"]} if "excitation" in item else None,
                     clearance))
     return out

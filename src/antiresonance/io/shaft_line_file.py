@@ -13,7 +13,7 @@ Every dimensional key takes a number in SI units or a quantity string (``"50 mm"
     poisson_ratio = 0.3         # ν, default for every segment (shear modulus G = E / 2(1 + ν))
     shear_deformation = false   # Timoshenko segments (shear coefficient: Cowper's, or segment.shear_coefficient)
     gyroscopic = true
-    gravity = 0.0               # m/s² (0: off); only the static deflection uses it
+    gravity = 0.0               # m/s²: the static deflection (0: off) and a geometry bearing's default load
     nominal_speed = 700.0       # rad/s (or "6685 rpm"): speed of the assembled system for `modes`
     [[segment]]                 # joins the previous station to the station named `end`
     length = 0.3                # m
@@ -70,7 +70,8 @@ ROTOR = {
                          bounds=POISSON),
     "shear_deformation": Key("boolean", "Timoshenko segments (shear deformation)", False),
     "gyroscopic": Key("boolean", "include the gyroscopic moments", True),
-    "gravity": Key("number", "g (0: off), for the static deflection", 0.0, "m/s**2", bounds="≥ 0"),
+    "gravity": Key("number", "g for the static deflection (0: off) and for the static reaction that is a geometry "
+                              "bearing's default load (0: 9.80665)", 0.0, "m/s**2", bounds="≥ 0"),
     "nominal_speed": Key("speed", "speed of the assembled system (modes)", 0.0, bounds="≥ 0"),
     "outputs": Key("names", "the named stations a run-up and a response record (default: every named station)"),
 }
@@ -210,9 +211,11 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
     if run is None:
         runup = common.runup(data.get("runup"))
         run = (runup.speed_start, runup.speed_end)
+    loads = _StaticLoads(segments, names, tuple(added), data, rotor["gravity"])
     bearings = tuple(under(f"bearing[{k}]", _station_bearing, station=station, bearing=bearing, own=own,
                            clearance=clearance)
-                     for k, (station, bearing, own, clearance) in enumerate(station_bearings(data, base, run, allow_large)))
+                     for k, (station, bearing, own, clearance)
+                     in enumerate(station_bearings(data, base, run, allow_large, loads)))
     unbalances = [under(f"unbalance[{k}]", Unbalance, station=row["station"], magnitude=row["magnitude"],
                         phase=math.radians(row["phase_deg"]))
                   for k, row in enumerate(_rows(data, "unbalance"))]
@@ -220,6 +223,32 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
                      bearings=bearings, unbalances=tuple(unbalances), gyroscopic=rotor["gyroscopic"],
                      gravity=rotor["gravity"], nominal_speed=rotor["nominal_speed"],
                      shear=rotor["shear_deformation"], output_names=rotor["outputs"] or ())
+
+
+class _StaticLoads:
+    """station → (W_y, W_z) N, each bearing station's static reaction under gravity on rigid supports at every
+    ``[[bearing]]`` station (:func:`~antiresonance.analysis.linear.static.static_reactions`), computed on the
+    first call: the default ``load`` of a geometry bearing.  g is ``[rotor] gravity``, 9.80665 m/s² where it is
+    0."""
+
+    def __init__(self, segments, names, added, data: dict, gravity: float):
+        self.line = (segments, names, added)
+        self.stations = [item.get("station") for item in data.get("bearing") or [] if isinstance(item, dict)]
+        self.gravity = gravity
+        self.loads = None
+
+    def __call__(self) -> dict:
+        if self.loads is None:
+            from ..analysis.linear.static import STANDARD_GRAVITY
+            from ..analysis.methods import static_equilibrium
+
+            segments, names, added = self.line
+            rigid = [[0.0] * 9]  # the supports' own stiffness does not enter (rigid supports)
+            line = ShaftLine(segments=segments, station_names=names, added_masses=added,
+                             bearings=tuple(StationBearing.from_rows(s, rigid) for s in dict.fromkeys(self.stations)))
+            result = static_equilibrium(line, self.gravity or STANDARD_GRAVITY)
+            self.loads = {row["station"]: row["load_N"] for row in result.bearings}
+        return self.loads
 
 
 def build_shaft_line(data: dict, base: Path, allow_large: bool = False) -> ModelSpec:
