@@ -69,6 +69,7 @@ def run(args) -> int:
     from .modes import station_positions
     from .report_design import design_point, design_section
     from .response import assess, probes_of
+    from .runup import largest_orbit_station
     from .speed_options import operating_range, speed_grid, unit
 
     if not args.out:
@@ -154,7 +155,7 @@ def run(args) -> int:
         with progress_bar("run-up", not args.no_progress) as bar:
             runup = model_run_up(spec.model, spec.excitation, spec.runup, spec.control, progress=bar)
         figure, ax = plt.subplots(figsize=(7.5, 4.4), layout="constrained")
-        station = max(runup.station_names, key=lambda s: float(np.nanmax(runup.curves()[f"{s}_r"])))
+        station = largest_orbit_station(runup)
         envelope_with_time(runup, station, ax=ax, title=f"{station}: run-up envelope, {runup.message}", unit=shown)
         sections.append((RUNUP, [
             html.paragraph(f"{runup.message}; step {runup.step:.3e} s, {runup.n_steps} steps"),

@@ -9,6 +9,7 @@ is then ``unstable`` (exit 1) and says so (JSON key ``parametric``)."""
 from __future__ import annotations
 
 from .common import add_model_arguments, emit, load, number, peak_table, progress_bar
+from .speed_options import add_units_argument
 
 
 def register(subparsers) -> None:
@@ -19,8 +20,9 @@ def register(subparsers) -> None:
     parser.add_argument("--history", type=number(0.0, low_open=True, high=None), metavar="DT",
                         help="also save the displacement history every DT seconds (in --out)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
-    parser.add_argument("--figure", metavar="FILE.png", help="write the envelope (and, with --history, the "
-                                                             "waterfall of the first output)")
+    parser.add_argument("--figure", metavar="FILE.png", help="write the envelope of the station whose orbit peaks "
+                                                             "highest (and, with --history, its waterfall)")
+    add_units_argument(parser)
     parser.set_defaults(handler=run)
 
 
@@ -49,7 +51,10 @@ def run(args) -> int:
         summary["convergence"] = convergence
         lines.append(f"half-step check: largest relative change of a peak {convergence['max_relative_change']:.2e}")
     if args.figure:
-        write_runup_figure(result, args.figure, f"run-up: {spec.source['model'].get('name', '')} ({args.model})")
+        from .speed_options import unit
+
+        write_runup_figure(result, args.figure, f"run-up: {spec.source['model'].get('name', '')} ({args.model})",
+                           unit(args, spec))
     emit(args, summary, result.to_xarray(), spec, "\n".join(lines), result.parameters)
     return 0 if stable else 1
 
@@ -69,7 +74,9 @@ def _parametric_verdict(spec, summary: dict) -> tuple[bool, str]:
     return False, message
 
 
-def write_runup_figure(result, path, caption: str) -> None:
+def write_runup_figure(result, path, caption: str, unit=("rad/s", 1.0)) -> None:
+    """The envelope of the station whose orbit peaks highest, speeds in ``unit``; with a history, its
+    waterfall (of its y displacement when recorded, else the first recorded dof)."""
     import matplotlib.pyplot as plt
 
     from ..io.results import write_figure
@@ -78,12 +85,22 @@ def write_runup_figure(result, path, caption: str) -> None:
 
     panels = 2 if result.history is not None and result.history.shape[0] > 64 else 1
     figure, axes = plt.subplots(1, panels, figsize=(6.2 * panels, 4.6), squeeze=False, layout="constrained")
-    station = result.station_names[0]
-    envelope_with_time(result, station, ax=axes[0, 0], title=f"{station}: envelope per revolution")
+    station = largest_orbit_station(result)
+    envelope_with_time(result, station, ax=axes[0, 0], title=f"{station}: envelope per revolution", unit=unit)
     if panels == 2:
         runup = result.runup
-        waterfall(result.history_time, result.history[:, 0], lambda t: runup.speed_start + runup.acceleration * t,
-                  ax=axes[0, 1], title=f"waterfall of {result.history_dofs[0]}")
+        dofs = list(result.history_dofs)
+        k = dofs.index(f"{station}_y") if f"{station}_y" in dofs else 0
+        waterfall(result.history_time, result.history[:, k], lambda t: runup.speed_start + runup.acceleration * t,
+                  ax=axes[0, 1], unit=unit, title=f"waterfall of {dofs[k]}")
     figure.suptitle(caption, fontsize=10)
     write_figure(figure, path)
     plt.close(figure)
+
+
+def largest_orbit_station(result) -> str:
+    """The output station whose run-up orbit (envelope of r) peaks highest."""
+    import numpy as np
+
+    curves = result.curves()
+    return max(result.station_names, key=lambda s: float(np.nanmax(curves[f"{s}_r"], initial=0.0)))
