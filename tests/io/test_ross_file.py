@@ -1,5 +1,6 @@
 """Reading ROSS rotor files: structure, the frame mapping of the bearing coefficients, and refused input."""
 
+import json
 import subprocess
 import sys
 import tomllib
@@ -11,7 +12,7 @@ import tomli_w
 
 from antiresonance.errors import InputError
 from antiresonance.io.model_file import build
-from antiresonance.io.ross_file import read_ross_file, shaft_line_data
+from antiresonance.io.ross_file import PCHIP_TOLERANCE, convert, read_ross_file, shaft_line_data
 
 FIXTURE = Path(__file__).resolve().parents[1] / "validation" / "data" / "ross23_tapered.toml"
 
@@ -58,6 +59,7 @@ def test_bearing_frame_mapping(ross_data):
     (lambda d: d["BearingElement_Bearing 0"].__setitem__("kxx", [1e7, 2e7]), "BearingElement_Bearing 0.frequency"),
     (lambda d: d["DiskElement_Disk 0"].__setitem__("n", 40), "DiskElement_Disk 0.n"),
     (lambda d: d.__setitem__("alpha", 0.5), "rotor.alpha"),
+    (lambda d: d.__setitem__("parameters", {"alpha": 0.5}), "parameters.alpha"),
 ])
 def test_unsupported_content_is_refused_by_name(edit, key):
     data = tomllib.loads(FIXTURE.read_text())
@@ -85,17 +87,20 @@ def test_convert_cli_writes_a_model_that_loads(tmp_path):
     assert "eigenvalues" in process.stdout
 
 
-def test_a_converted_speed_table_holds_its_end_values_so_the_model_loads(ross_data, tmp_path):
+def test_a_converted_speed_table_covers_the_run_and_holds_beyond_so_the_model_loads(ross_data, tmp_path):
     """ROSS tables rarely start at rest (the run-up here does) and ``--speed-end`` may pass their last speed: a
-    speed-dependent bearing is written with ``extrapolate = "hold"`` (issue 11), a constant one without it."""
+    speed-dependent bearing is written with ``extrapolate = "hold"`` (issue 11), a constant one without it.  Over
+    the run's range it carries ROSS's linear extrapolation from the end intervals (issue 23), beyond it holds."""
     data = tomllib.loads(FIXTURE.read_text())
     for name in ("BearingElement_Bearing 0", "BearingElement_Bearing 1"):
         data[name]["frequency"] = [100.0, 500.0, 1000.0]
     converted = shaft_line_data(data, 2, speed_end=1500.0)
     assert [bearing["extrapolate"] for bearing in converted["bearing"]] == ["hold", "hold"]
     bearing = build(converted).model.bearings[0]
-    np.testing.assert_array_equal(bearing.at(0.0)[0], bearing.at(100.0)[0])
-    np.testing.assert_array_equal(bearing.at(1500.0)[0], bearing.at(1000.0)[0])
+    kxx = data["BearingElement_Bearing 0"]["kxx"]  # [1e7, 1.4e7, 2e7]: K_zz
+    assert bearing.at(0.0)[0][1, 1] == pytest.approx(kxx[0] - 100.0 * (kxx[1] - kxx[0]) / 400.0, rel=1e-12)
+    assert bearing.at(1500.0)[0][1, 1] == pytest.approx(kxx[2] + 500.0 * (kxx[2] - kxx[1]) / 500.0, rel=1e-12)
+    np.testing.assert_array_equal(bearing.at(2000.0)[0], bearing.at(1500.0)[0])
     constant = tomllib.loads(FIXTURE.read_text())
     for name in ("BearingElement_Bearing 0", "BearingElement_Bearing 1"):
         table = constant[name]
@@ -110,3 +115,205 @@ def test_a_converted_speed_table_holds_its_end_values_so_the_model_loads(ross_da
                               "--divisions", "2", "--speed-end", "1500"], capture_output=True, text=True)
     assert process.returncode == 0, process.stderr
     assert tomllib.loads(out.read_text())["bearing"][0]["extrapolate"] == "hold"
+
+
+# ---- ROSS 3.x files: speed tables, rotor damping, losses, PCHIP tables, seals, sleeves (issue 23) ----------------
+
+DATA = FIXTURE.parent
+COMPRESSOR = DATA / "ross31_compressor.toml"  # ross.compressor_example() saved by ROSS 3.1.0 (Rotor.save)
+
+
+def _ross31(name="ross31_tapered.toml"):
+    return tomllib.loads((DATA / name).read_text())
+
+
+def _elements(data):
+    return [(name, table) for name, table in data.items() if name.startswith("ShaftElement_")]
+
+
+def _as_speed_table(data):
+    """The tapered fixture's bearings as ROSS 3.x writes a speed-dependent bearing: ``speed =``, not
+    ``frequency =``."""
+    for name in ("BearingElement_Bearing 0", "BearingElement_Bearing 1"):
+        data[name]["speed"] = data[name].pop("frequency")
+    return data
+
+
+def test_a_ross3_speed_table_reads_like_a_frequency_table():
+    by_frequency = build(shaft_line_data(_ross31(), 2)).model.bearings[0]
+    by_speed = build(shaft_line_data(_as_speed_table(_ross31()), 2)).model.bearings[0]
+    np.testing.assert_array_equal(by_speed.speeds, by_frequency.speeds)
+    np.testing.assert_array_equal(by_speed.stiffness, by_frequency.stiffness)
+    np.testing.assert_array_equal(by_speed.damping, by_frequency.damping)
+
+
+def test_a_table_error_names_the_key_the_file_uses():
+    data = _as_speed_table(_ross31())
+    data["BearingElement_Bearing 0"]["kxx"] = [1e7, 2e7]
+    with pytest.raises(InputError) as error:
+        shaft_line_data(data)
+    assert error.value.key == "BearingElement_Bearing 0.speed"
+    assert error.value.value == [0.0, 500.0, 1000.0]
+    both = _as_speed_table(_ross31())
+    both["BearingElement_Bearing 0"]["frequency"] = [0.0, 100.0, 200.0]  # a 2-D (speed, whirl frequency) table
+    with pytest.raises(InputError, match="2-D") as error:
+        shaft_line_data(both)
+    assert error.value.key == "BearingElement_Bearing 0.frequency"
+
+
+def test_rotor_damping_as_ross31_writes_it_is_refused_by_key_and_value():
+    """ROSS 3.1 writes a rotor's α M + β K under ``[parameters]`` (benchmarks/ross_compressor.py saved this file);
+    it used to convert with exit 0 and the damping dropped."""
+    data = read_ross_file(DATA / "ross31_damped.toml")
+    assert data["parameters"]["alpha"] == 1.5
+    with pytest.raises(InputError) as error:
+        shaft_line_data(data)
+    assert (error.value.key, error.value.value) == ("parameters.alpha", 1.5)
+    for key, value in (("beta", 2e-5), ("default_damping_ratio", 0.01), ("modal_damping_ratio", [0.01, 0.02])):
+        data = _ross31()
+        data["parameters"][key] = value
+        with pytest.raises(InputError) as error:
+            convert(data)  # refused whatever --allow-loss says
+        assert (error.value.key, error.value.value) == (f"parameters.{key}", value)
+    data = _ross31()
+    data["parameters"].update(alpha=0.0, beta=0.0, default_damping_ratio=0.0, modal_damping_ratio=None)
+    assert convert(data).lost == []
+
+
+def test_every_field_not_converted_is_listed_and_refused_unless_allowed():
+    data = _ross31()
+    data["BearingElement_Bearing 0"]["mxx"] = [1.0, 1.0, 1.0]
+    data["BearingElement_Bearing 1"]["kzz"] = [5e6, 5e6, 5e6]
+    data["ShaftElement_Shaft Element 2"]["axial_force"] = 1000.0
+    data["DiskElement_Disk 0"]["unknown_key"] = 3
+    lost = convert(data).lost
+    assert [item.split(" = ")[0] for item in lost] == [
+        "ShaftElement_Shaft Element 2.axial_force", "DiskElement_Disk 0.unknown_key",
+        "BearingElement_Bearing 0.mxx", "BearingElement_Bearing 1.kzz"]
+    with pytest.raises(InputError, match="and 3 more field") as error:
+        shaft_line_data(data)
+    assert error.value.key == "ShaftElement_Shaft Element 2.axial_force"
+    assert build(shaft_line_data(data, 2, allow_loss=True)).model.n_stations == 25
+    assert convert(_ross31()).lost == [] and convert(read_ross_file(COMPRESSOR)).lost == []
+
+
+def test_convert_cli_refuses_a_loss_and_lists_it_with_allow_loss(tmp_path):
+    data = _ross31()
+    data["BearingElement_Bearing 0"]["mxx"] = [1.0, 1.0, 1.0]
+    path, out = tmp_path / "ross.toml", tmp_path / "converted.toml"
+    path.write_text(tomli_w.dumps(data))
+    command = [sys.executable, "-m", "antiresonance.cli", "convert", str(path), "--out", str(out), "--divisions", "2"]
+    process = subprocess.run(command, capture_output=True, text=True)
+    assert process.returncode == 2 and "BearingElement_Bearing 0.mxx" in process.stderr and not out.exists()
+    process = subprocess.run(command + ["--allow-loss", "--json"], capture_output=True, text=True)
+    assert process.returncode == 0, process.stderr
+    summary = json.loads(process.stdout)
+    assert summary["lost"] == ["BearingElement_Bearing 0.mxx = [1.0, 1.0, 1.0]: added mass of a bearing or seal "
+                               "is not supported"]
+    assert summary["tables"]["ross_interpolation"] == "pchip"
+    text = out.read_text()
+    assert "# NOT CONVERTED (1 ROSS fields, --allow-loss):\n#   BearingElement_Bearing 0.mxx" in text
+    assert "# speed tables: ROSS pchip" in text
+
+
+def test_pchip_tables_are_resampled_within_the_tolerance_and_extrapolated_as_ross():
+    """ROSS 3.x: SciPy PCHIP through the table, linear from the end slopes outside it.  The converted rows
+    follow it within PCHIP_TOLERANCE of the largest entry between ROSS's speeds, and carry the linear
+    extrapolation to the run's range (here [0, 1500] rad/s) before holding."""
+    from scipy.interpolate import PchipInterpolator
+
+    data = _as_speed_table(_ross31())
+    table = data["BearingElement_Bearing 0"]
+    table["speed"] = [100.0, 300.0, 600.0, 1000.0]
+    table["kxx"], table["kxy"] = [1e7, 1.2e7, 1.9e7, 2e7], [1e6, 3e6, 3.5e6, 5e6]
+    for key in ("kyx", "kyy", "cxx", "cxy", "cyx", "cyy"):
+        table[key] = table[key] + [table[key][-1] * 1.1]
+    bearing = build(shaft_line_data(data, 2, speed_end=1500.0)).model.bearings[0]
+    s = np.array(table["speed"])
+    kxx, kxy = PchipInterpolator(s, table["kxx"]), PchipInterpolator(s, table["kxy"])
+    speeds = np.linspace(100.0, 1000.0, 401)
+    k = np.array([bearing.at(w)[0] for w in speeds])
+    scale = max(abs(v) for key in ("kxx", "kxy", "kyx", "kyy") for v in table[key])  # the largest K entry
+    assert np.max(np.abs(k[:, 1, 1] - kxx(speeds))) < 1.1 * PCHIP_TOLERANCE * scale  # checked at midpoints
+    assert np.max(np.abs(k[:, 1, 0] + kxy(speeds))) < 1.1 * PCHIP_TOLERANCE * scale
+    assert np.max(np.abs(k[:, 1, 1] - np.interp(speeds, s, table["kxx"]))) > 20 * PCHIP_TOLERANCE * scale
+    slope_low, slope_high = kxx.derivative()(100.0), kxx.derivative()(1000.0)
+    assert bearing.at(0.0)[0][1, 1] == pytest.approx(1e7 - 100.0 * slope_low, rel=1e-12)
+    assert bearing.at(50.0)[0][1, 1] == pytest.approx(1e7 - 50.0 * slope_low, rel=1e-12)
+    assert bearing.at(1500.0)[0][1, 1] == pytest.approx(2e7 + 500.0 * slope_high, rel=1e-12)
+    assert bearing.at(2000.0)[0][1, 1] == bearing.at(1500.0)[0][1, 1]  # beyond the run's range: held
+    linear = _as_speed_table(_ross31())
+    linear["BearingElement_Bearing 0"]["interpolation"] = "linear"
+    rows = shaft_line_data(linear, 2, speed_end=1000.0)["bearing"][0]["coefficients"]
+    assert [row[0] for row in rows] == [0.0, 500.0, 1000.0]  # a linear table is not resampled
+
+
+def test_seals_are_converted_named_and_summed_with_a_bearing_at_their_node():
+    data = _as_speed_table(_ross31())
+    seal = {key: value for key, value in data["BearingElement_Bearing 1"].items()}
+    seal.update(n=6, tag="Seal 1", color="#77ACA2", scale_factor=0.5)
+    data["SealElement_Seal 1"] = seal
+    conversion = convert(data, 2)
+    assert conversion.seals == [("Seal 1", "node6")]
+    names = {row["name"]: row["station"] for row in conversion.model["bearing"]}
+    assert names == {"Bearing 0": "node0", "Bearing 1": "node12", "Seal 1": "node6"}
+    line = build(conversion.model).model
+    alone = [b for b in line.bearings if b.name == "Seal 1"][0]
+    np.testing.assert_array_equal(alone.stiffness, [b for b in line.bearings if b.name == "Bearing 1"][0].stiffness)
+    data["SealElement_Seal 1"].update(n=12, speed=[0.0, 250.0, 1000.0])  # at Bearing 1's node, other speeds
+    data["SealElement_Seal 1"]["interpolation"] = data["BearingElement_Bearing 1"]["interpolation"] = "linear"
+    summed = [row for row in convert(data, 2).model["bearing"] if row["station"] == "node12"]
+    assert len(summed) == 1 and summed[0]["name"] == "Bearing 1 + Seal 1"
+    table = build(shaft_line_data(data, 2)).model.bearings[1]
+    np.testing.assert_array_equal(table.speeds[:4], [0.0, 250.0, 500.0, 1000.0])
+    b1 = data["BearingElement_Bearing 1"]
+    expected = np.interp(250.0, b1["speed"], b1["kxx"]) + data["SealElement_Seal 1"]["kxx"][1]
+    assert table.at(250.0)[0][1, 1] == pytest.approx(expected, rel=1e-12)
+
+
+def test_sleeves_add_their_mass_and_stiffness_to_the_shaft():
+    """Two parallel elements at a node (ROSS's sleeves): one tube with ρA = Σ ρᵢAᵢ, ρI = Σ ρᵢIᵢ, EI = Σ EᵢIᵢ
+    and κGA = Σ κᵢGᵢAᵢ, against the hand computation for a Ø50 mm steel shaft in a Ø50-80 mm aluminium sleeve."""
+    data = _ross31()
+    for name, table in _elements(data):
+        table["shear_effects"] = True
+    shaft = data["ShaftElement_Shaft Element 1"]
+    sleeve = {**shaft, "idl": 0.05, "odl": 0.08, "idr": 0.05, "odr": 0.08, "tag": "sleeve",
+              "material": {"name": "aluminium", "rho": 2700.0, "E": 70e9, "G_s": 26e9}}
+    data["ShaftElement_sleeve"] = sleeve
+    conversion = convert(data, 1)
+    assert conversion.sleeves == 1
+    line = build(conversion.model).model
+    segment = line.segments[1]
+    area = lambda do, di: np.pi / 4 * (do**2 - di**2)  # noqa: E731
+    second = lambda do, di: np.pi / 64 * (do**4 - di**4)  # noqa: E731
+    assert segment.density * segment.area == pytest.approx(7810 * area(0.05, 0) + 2700 * area(0.08, 0.05), rel=1e-12)
+    assert segment.density * segment.second_moment == pytest.approx(
+        7810 * second(0.05, 0) + 2700 * second(0.08, 0.05), rel=1e-12)
+    assert segment.youngs_modulus * segment.second_moment == pytest.approx(
+        211e9 * second(0.05, 0) + 70e9 * second(0.08, 0.05), rel=1e-12)
+    # the steel core outweighs the sleeve: (D² + d²)/16 = ρI/ρA needs no bore, so d = 0 and D = 4 √(ρI/ρA)
+    assert segment.inner_diameter == 0.0 and segment.outer_diameter == pytest.approx(
+        4 * np.sqrt(segment.second_moment / segment.area), rel=1e-14)
+    cowper = lambda nu, m2: 6 * (1 + nu) * (1 + m2)**2 / ((7 + 6 * nu) * (1 + m2)**2 + (20 + 12 * nu) * m2)  # noqa
+    kga = (cowper(211 / 162.4 - 1, 0) * 81.2e9 * area(0.05, 0)
+           + cowper(70 / 52 - 1, (0.05 / 0.08)**2) * 26e9 * area(0.08, 0.05))
+    assert segment.timoshenko_coefficient * segment.shear_modulus * segment.area == pytest.approx(kga, rel=1e-12)
+    plain = build(shaft_line_data(_ross31(), 1)).model
+    sleeve_mass = 2700 * area(0.08, 0.05) * shaft["L"]
+    assert line.total_mass == pytest.approx(plain.total_mass + sleeve_mass, rel=1e-12)
+    data["ShaftElement_sleeve"]["L"] = 0.05
+    with pytest.raises(InputError) as error:
+        convert(data, 1)
+    assert error.value.key == "ShaftElement_sleeve.L"
+
+
+def test_the_compressor_converts_with_its_seals_and_sleeves():
+    """ross.compressor_example() (ROSS 3.1.0): 91 shaft elements on 55 nodes (36 sleeved), 7 disks, 2 bearings,
+    12 seals; the same mass as ROSS's Rotor.m and 1768 states at the default 4 divisions."""
+    conversion = convert(read_ross_file(COMPRESSOR))
+    assert conversion.lost == [] and conversion.sleeves == 36 and len(conversion.seals) == 12
+    line = build(conversion.model).model
+    assert line.total_mass == pytest.approx(246.87036435603625, rel=1e-12)
+    assert line.n_stations == 221 and len(line.bearings) == 14
+    assert conversion.tables["axis"] == "speed" and conversion.tables["resampled_max_deviation"] <= PCHIP_TOLERANCE

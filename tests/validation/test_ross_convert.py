@@ -14,11 +14,13 @@ and 7.6e-4 (stubby, where ROSS's 32 elements are the less converged side: at 64 
 2e-4, test_shear_ross.py), and every log decrement within 2 % or 2e-4.
 """
 
+import json
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from antiresonance.analysis.linear.eigen import damped_modes
 from antiresonance.analysis.linear.modes import modes
 from antiresonance.io.model_file import build
 from antiresonance.io.ross_file import read_ross_file, shaft_line_data
@@ -40,7 +42,10 @@ DIVISIONS = {"tapered": 8, "stubby": 4}
 
 
 def lateral_modes(line, speed, count):
-    lam = modes(line.system(speed)).eigenvalues
+    """(ω_d, log dec) of the ``count`` lowest oscillatory modes; shift-invert on a large model (the compressor's
+    1768 states: 0.15 s a speed, equal to the dense eigenvalues to 1e-9)."""
+    system = line.system(speed)
+    lam = damped_modes(system, count + 2).eigenvalues if system.n_dof > 200 else modes(system).eigenvalues
     lam = lam[lam.imag > 1.0]
     lam = lam[np.argsort(lam.imag)][:count]
     return lam.imag, -2 * np.pi * lam.real / lam.imag
@@ -68,3 +73,71 @@ def test_round_trip_through_live_ross():
     wd = np.array(rebuilt.run_modal(500.0, num_modes=40).wd)
     ours, _ = lateral_modes(line, 500.0, 6)
     assert np.all(np.min(np.abs(wd[:, None] / ours[None, :] - 1), axis=0) < 5e-4)
+
+
+# ---- ROSS 3.1's back-to-back compressor (issue 23) ---------------------------------------------------------------
+# ross.compressor_example() saved by ROSS 3.1.0 (ross31_compressor.toml) and ROSS's numbers of it
+# (ross31_compressor_reference.json), both written by benchmarks/ross_compressor.py (its docstring and the JSON's
+# "source" give the command).  Converted at the default 4 divisions (1768 states), 91 shaft elements with 36 sleeves,
+# 2 bearings and 12 seals with PCHIP speed tables.
+
+COMPRESSOR = DATA / "ross31_compressor.toml"
+REFERENCE = json.loads((DATA / "ross31_compressor_reference.json").read_text())
+MODES = 10  # lateral modes compared per speed (up to ~9000 rad/s)
+
+
+@pytest.fixture(scope="module")
+def compressor():
+    return build(shaft_line_data(read_ross_file(COMPRESSOR))).model
+
+
+@pytest.mark.slow  # 1768 states
+@pytest.mark.parametrize("speed", sorted(REFERENCE["speeds_rad_s"], key=float))
+def test_converted_compressor_modes_match_ross31(compressor, speed):
+    """The 10 lowest lateral modes at 500, 800 and 1100 rad/s: wd within 0.2 % (measured ≤ 0.15 %), log dec
+    within 2 % (measured ≤ 1.3 %, the largest on the 511 rad/s mode at 500 rad/s, whose log dec is 23)."""
+    ross = REFERENCE["speeds_rad_s"][speed]
+    wd_ross, log_dec_ross = np.array(ross["wd_rad_s"][:MODES]), np.array(ross["log_dec"][:MODES])
+    wd, log_dec = lateral_modes(compressor, float(speed), MODES)
+    assert np.max(np.abs(wd / wd_ross - 1)) < 2e-3
+    assert np.max(np.abs(log_dec / log_dec_ross - 1)) < 2e-2
+    assert np.all(log_dec > 0)  # stable at each speed, as in ROSS
+
+
+@pytest.mark.slow  # ~20 eigenvalue problems of 1768 states
+def test_converted_compressor_critical_speeds_match_ross31(compressor):
+    """1× critical speeds as ROSS's run_critical_speed defines them: the speed Ω where the k-th mode's wd equals Ω
+    (ROSS's undamped axial and torsional modes, log dec 0, left out), found here by fixed-point iteration from
+    ROSS's value; the first 4 (1010-2033 rad/s) within 0.2 % and their log decs within 2 %.  Open: the 5th
+    (ROSS 2151.2 rad/s) comes out 0.76 % lower here, though the modes at 500-1100 rad/s agree within 0.15 %."""
+    ross = REFERENCE["critical_speeds"]
+    lateral = [(wd, ld) for wd, ld in zip(ross["wd_rad_s"], ross["log_dec"]) if ld != 0.0][:4]
+    for k, (critical, log_dec_ross) in enumerate(lateral):
+        speed = critical
+        for _ in range(5):
+            wd, log_dec = lateral_modes(compressor, speed, k + 1)
+            speed, previous = wd[k], speed
+            if abs(speed - previous) < 1e-6 * speed:
+                break
+        assert speed / critical - 1 == pytest.approx(0.0, abs=2e-3), k
+        assert log_dec[k] == pytest.approx(log_dec_ross, rel=2e-2), k
+
+
+def test_shipped_compressor_example_is_the_converted_fixture():
+    """examples/ross_compressor.toml is ``antiresonance convert`` of the fixture at its defaults (no drift)."""
+    import tomllib
+
+    shipped = tomllib.loads((Path(__file__).parents[2] / "examples" / "ross_compressor.toml").read_text())
+    assert shipped == shaft_line_data(read_ross_file(COMPRESSOR))
+
+
+def test_compressor_against_live_ross31():
+    """Where ROSS ≥ 3.1 is installed: its compressor_example() against the converted file, 8 lateral modes at
+    800 rad/s within 0.2 % (the stored table above holds the same numbers for CI, which has no ROSS)."""
+    ross = pytest.importorskip("ross", minversion="3.1", reason="needs ROSS 3.1 (Python 3.13); the stored "
+                                                                "reference table is checked instead")
+    rotor = ross.compressor_example()
+    modal = rotor.run_modal(800.0, num_modes=64)
+    wd_ross = np.asarray(modal.wd)
+    ours, _ = lateral_modes(build(shaft_line_data(read_ross_file(COMPRESSOR))).model, 800.0, 8)
+    assert np.all(np.min(np.abs(wd_ross[:, None] / ours[None, :] - 1), axis=0) < 2e-3)
