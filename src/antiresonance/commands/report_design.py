@@ -22,24 +22,27 @@ def design_point(path: str | None, excitation):
     import json
     import math
     from dataclasses import replace
+    from pathlib import Path
 
     from ..errors import InputError
 
     try:
-        saved = json.loads(open(path, encoding="utf-8").read())
+        saved = json.loads(Path(path).read_text(encoding="utf-8"))
     except (OSError, ValueError) as error:
         raise InputError("--design", path, f"a JSON file written by 'design --json' ({error})") from None
     if not isinstance(saved, dict):
         raise InputError("--design", path, "a JSON object written by 'design --json'")
-    values = {}
-    for key, low, high in (("omega_ex_rad_s", 0.0, math.inf), ("eps", 0.0, 1.0), ("eps_c", 0.0, 1.0)):
-        value = saved.get(key, saved.get("eps") if key == "eps_c" else None)
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not (low < value < high or
-                                                                                 (key == "eps_c" and value == 0)):
-            raise InputError(f"--design {key}", value, f"a number in ({low:g}, {high:g}) from 'design --json'")
-        values[key] = float(value)
-    law = replace(excitation, omega_ex=values["omega_ex_rad_s"], eps=values["eps"], eps_c=values["eps_c"])
-    return law, f"the design in {path}"
+
+    def number(key: str, default, accepts, allowed: str) -> float:
+        value = saved.get(key, default)
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not accepts(value):
+            raise InputError(f"--design {key}", value, f"{allowed} (from 'design --json')")
+        return float(value)
+
+    omega_ex = number("omega_ex_rad_s", None, lambda v: 0 < v < math.inf, "a number > 0 rad/s")
+    eps = number("eps", None, lambda v: 0 < v < 1, "a number in (0, 1)")
+    eps_c = number("eps_c", eps, lambda v: 0 <= v < 1, "a number in [0, 1)")
+    return replace(excitation, omega_ex=omega_ex, eps=eps, eps_c=eps_c), f"the design in {path}"
 
 
 def design_section(spec, excitation, origin: str, operating, unit, html, show_progress: bool, runups=None):
