@@ -7,7 +7,7 @@ import os
 import subprocess
 import sys
 
-import numpy as np  # noqa: F401  (loads OpenBLAS before the block, as a test runner has)
+import numpy as np
 import pytest
 from threadpoolctl import threadpool_info
 
@@ -21,6 +21,7 @@ def blas_counts():
 
 def test_loaded_libraries_are_limited_and_restored(monkeypatch):
     monkeypatch.delenv(VARIABLE, raising=False)
+    np.ones((2, 2)) @ np.ones((2, 2))  # OpenBLAS loaded before the block, as in a test runner
     before = blas_counts()
     with blas_threads():
         assert blas_counts() == {1}
