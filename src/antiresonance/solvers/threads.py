@@ -3,9 +3,10 @@
 The linear algebra inside this package's loops is small to medium: per-speed eigensolutions and factorisations of
 at most a few thousand unknowns, ARPACK's dense Rayleigh-Ritz steps, 2×2 to 8×8 bearing algebra.  On such
 problems BLAS's threads cost more than they give, and on a shared machine they spin against each other and
-against every other process: on the 2-core development machine beside two busy processes, ``campbell
-examples/turbine.toml --speeds 0:1600:50`` took 16.9 s with OpenBLAS's default threads and 6.4 s with one
-(``benchmarks/bench_blas_threads.py``).  A command therefore runs with :data:`DEFAULT` BLAS threads, or with
+against every other process.  On the 2-core development machine ``campbell examples/turbine.toml --speeds
+0:1600:50`` took 5.84 s with one thread and 14.96 s with two beside one busy process, and 4.67 s against 4.37 s on
+a quiet machine (``benchmarks/blas_threads.py --busy``): one thread gives up 7 % when the machine is idle and
+saves a factor 2.6 when it is shared.  A command therefore runs with :data:`DEFAULT` BLAS threads, or with
 ``ANTIRESONANCE_BLAS_THREADS`` (a positive integer) where it is set; the Dask workers a command starts inherit
 the setting (``distributed``'s nanny also sets one thread in every worker it spawns).
 """
