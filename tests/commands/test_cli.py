@@ -87,7 +87,7 @@ def test_an_implausible_value_is_one_warning_line_and_the_run_goes_on():
     stderr (not a Python ``warnings`` line with its file, line number and source), once per key."""
     turbine = EXAMPLE.parent / "turbine.toml"
     process = cli("modes", str(turbine), "--set", "rotor.density=100.0", "--set", "segment[0].length=300.0",
-                  "--json")
+                  "--json", "--count", "all")
     assert process.stderr.splitlines() == [
         "antiresonance: warning: rotor.density = 100.0: outside the plausible range 500 to 25000 kg/m³ (SI units; "
         "give a unit as a string, e.g. '7.85 g/cm^3')",

@@ -73,3 +73,25 @@ def test_modes_count_limits_the_eigenvalues_listed(capsys):
     assert len(data["eigenvalues"]) == 6 and data["eigenvalues_total"] == 488
     frequencies = [row["frequency_rad_s"] for row in data["eigenvalues"]]
     assert frequencies == sorted(frequencies)
+
+
+def test_modes_of_a_large_model_are_its_lowest_by_shift_invert(capsys):
+    """Issue 22: ``modes`` on a model above 160 states lists its lowest 12 oscillatory modes (and conjugates) by
+    shift-invert, as ROSS lists 12, instead of every eigenvalue of a dense solution; the same eigenvalues as the
+    dense one to 1e-8 of their modulus (turbine: 488 states); ``--count all`` lists every eigenvalue."""
+    turbine = str(ROOT / "examples" / "turbine.toml")
+    default = run_json(capsys, ["modes", turbine])
+    assert len(default["eigenvalues"]) == 24 and default["eigenvalues_method"] == "shift-invert"
+    every = run_json(capsys, ["modes", turbine, "--count", "all"])
+    assert len(every["eigenvalues"]) == 488 and every["eigenvalues_method"] == "dense"
+    upper = sorted((complex(row["real"], row["imag"]) for row in every["eigenvalues"]
+                    if row["imag"] > 1e-9 * abs(complex(row["real"], row["imag"]))), key=lambda lam: lam.imag)[:12]
+    found = sorted((complex(row["real"], row["imag"]) for row in default["eigenvalues"] if row["imag"] > 0),
+                   key=lambda lam: lam.imag)
+    assert np.max(np.abs(np.array(found) - np.array(upper)) / np.abs(np.array(upper))) < 1e-8
+    assert main(["modes", turbine, "--count", "some"]) == 2
+    assert "--count" in capsys.readouterr().err
+    from antiresonance.analysis.linear.eigen import DENSE_MAX_STATES
+    from antiresonance.commands.modes import LARGE_MODEL
+
+    assert LARGE_MODEL == DENSE_MAX_STATES  # the command's threshold is the eigensolver's

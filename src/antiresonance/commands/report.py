@@ -55,6 +55,7 @@ def run(args) -> int:
     import matplotlib.pyplot as plt
     import numpy as np
 
+    from ..analysis.linear.eigen import lowest_modes
     from ..analysis.linear.modes import modes
     from ..analysis.methods import model_run_up
     from ..errors import InputError
@@ -66,7 +67,7 @@ def run(args) -> int:
     from ..units import to_rpm
     from . import report_verdict as verdicts
     from .common import load, progress_bar
-    from .modes import station_positions
+    from .modes import LARGE_MODEL, station_positions
     from .report_design import design_point, design_section
     from .response import assess, probes_of
     from .runup import largest_orbit_station
@@ -88,7 +89,9 @@ def run(args) -> int:
     nominal = float(parameters.get("speed_rad_s", 0.0))
     steady_speeds = np.linspace(spec.runup.speed_start, spec.runup.speed_end, min(spec.response_points, 1201))
     response, diagram, api, stability = assess(spec, steady_speeds, operating, probes)
-    mode_result = modes(spec.model.system(nominal))
+    nominal_system = spec.model.system(nominal)
+    mode_result = (modes(nominal_system) if 2 * nominal_system.n_dof <= LARGE_MODEL
+                   else lowest_modes(nominal_system, 12))  # the table lists 10; no dense solve of every state
     sections, data = [], {"model": args.model, "name": name, "kind": spec.kind,
                           "operating_range_rad_s": list(operating) if operating else None}
 

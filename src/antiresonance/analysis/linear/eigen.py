@@ -29,7 +29,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...models.system import RotorSystem
-from .modes import OSCILLATORY
+from .modes import OSCILLATORY, ModesResult, modes_result
 
 DENSE_MAX_STATES = 160
 WHIRL_FLOOR = 0.05
@@ -146,6 +146,16 @@ def damped_modes(system: RotorSystem, count: int, sigma: float = -1.0, start: np
     shapes = shapes / np.linalg.norm(shapes, axis=0, keepdims=True)
     whirl, kappa = whirl_of(system, shapes)
     return DampedModes(values, shapes, whirl, kappa, basis)
+
+
+def lowest_modes(system: RotorSystem, count: int) -> ModesResult:
+    """The :class:`~antiresonance.analysis.linear.modes.ModesResult` of the lowest ``count`` oscillatory modes,
+    each eigenvalue with its conjugate: what :func:`~antiresonance.analysis.linear.modes.modes` gives for them,
+    by :func:`damped_modes` (shift-invert above :data:`DENSE_MAX_STATES` states) instead of the dense
+    eigensolution of every state; the overdamped roots are not in it."""
+    found = damped_modes(system, count)
+    values = np.concatenate([found.eigenvalues, found.eigenvalues.conj()])
+    return modes_result(system, values, np.concatenate([found.shapes, found.shapes.conj()], axis=1))
 
 
 def whirl_of(system: RotorSystem, shapes: np.ndarray) -> tuple[tuple[str, ...], np.ndarray]:

@@ -101,11 +101,17 @@ class ModesResult:
 
 
 def modes(system: RotorSystem, a_k: float = 1.0, a_c: float = 1.0) -> ModesResult:
-    """Eigenvalues and mode shapes, bearing matrices scaled by a_K, a_C (1 = nominal)."""
+    """Eigenvalues and mode shapes, bearing matrices scaled by a_K, a_C (1 = nominal): every eigenvalue, by the
+    dense eigensolution of the state matrix."""
     values, vectors = np.linalg.eig(system.state_matrix(a_k, a_c))
+    return modes_result(system, values, vectors[: system.n_dof, :])
+
+
+def modes_result(system: RotorSystem, values: np.ndarray, shapes: np.ndarray) -> ModesResult:
+    """The :class:`ModesResult` of eigenvalues ``values`` and their displacement parts ``shapes`` (n_dof, m):
+    ordered by |Im λ| then Re λ, each shape scaled to 1 at its largest entry, kept at the output stations."""
     order = np.lexsort((values.real, np.round(np.abs(values.imag), 9)))
-    values, vectors = values[order], vectors[:, order]
-    shapes = vectors[: system.n_dof, :]
+    values, shapes = values[order], shapes[:, order]
     scale = shapes[np.argmax(np.abs(shapes), axis=0), np.arange(shapes.shape[1])]
     shapes = shapes / np.where(scale == 0, 1, scale)
     labels = tuple(f"{s.name}_{c}" for s in system.stations for c in ("y", "z"))
