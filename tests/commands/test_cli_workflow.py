@@ -78,7 +78,9 @@ def test_modes_count_limits_the_eigenvalues_listed(capsys):
 def test_modes_of_a_large_model_are_its_lowest_by_shift_invert(capsys):
     """Issue 22: ``modes`` on a model above 160 states lists its lowest 12 oscillatory modes (and conjugates) by
     shift-invert, as ROSS lists 12, instead of every eigenvalue of a dense solution; the same eigenvalues as the
-    dense one to 1e-8 of their modulus (turbine: 488 states); ``--count all`` lists every eigenvalue."""
+    dense one to 1e-6 of their modulus (turbine: 488 states; measured 1e-8 to 1e-10, the dense solution's own
+    rounding and ARPACK's random start vary in the 8th digit from run to run); ``--count all`` lists every
+    eigenvalue."""
     turbine = str(ROOT / "examples" / "turbine.toml")
     default = run_json(capsys, ["modes", turbine])
     assert len(default["eigenvalues"]) == 24 and default["eigenvalues_method"] == "shift-invert"
@@ -88,7 +90,7 @@ def test_modes_of_a_large_model_are_its_lowest_by_shift_invert(capsys):
                     if row["imag"] > 1e-9 * abs(complex(row["real"], row["imag"]))), key=lambda lam: lam.imag)[:12]
     found = sorted((complex(row["real"], row["imag"]) for row in default["eigenvalues"] if row["imag"] > 0),
                    key=lambda lam: lam.imag)
-    assert np.max(np.abs(np.array(found) - np.array(upper)) / np.abs(np.array(upper))) < 1e-8
+    assert np.max(np.abs(np.array(found) - np.array(upper)) / np.abs(np.array(upper))) < 1e-6
     assert main(["modes", turbine, "--count", "some"]) == 2
     assert "--count" in capsys.readouterr().err
     from antiresonance.analysis.linear.eigen import DENSE_MAX_STATES
