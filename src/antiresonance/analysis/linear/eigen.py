@@ -32,6 +32,7 @@ from ...models.system import RotorSystem
 from .modes import OSCILLATORY, ModesResult, modes_result
 
 DENSE_MAX_STATES = 160
+SEED = 20261219  # of the Arnoldi start vector when no neighbouring speed gives one
 WHIRL_FLOOR = 0.05
 WHIRL_TOLERANCE = 0.05
 WHIRLS = ("forward", "backward", "mixed")
@@ -94,13 +95,14 @@ def sparse_state_matrix(system: RotorSystem):
 def _shift_invert_pairs(system: RotorSystem, count: int, sigma: float, start: np.ndarray | None):
     """The lowest ``count`` oscillatory eigenpairs by ARPACK (implicitly restarted Arnoldi, Lehoucq, Sorensen &
     Yang 1998) in shift-invert mode about σ; ``start`` seeds the Arnoldi vector (a neighbouring speed's
-    modes).  Returns (values, vectors, start vector for the next call)."""
+    modes), else a fixed pseudo-random vector (:data:`SEED`: the same answer on every run, where ARPACK's own
+    random start moved results in the 8th digit).  Returns (values, vectors, start vector for the next call)."""
     from scipy.sparse.linalg import eigs
 
     a = sparse_state_matrix(system)
     size = a.shape[0]
     wanted = min(2 * count + 6, size - 2)
-    seed = None if start is None or start.shape != (size,) else start
+    seed = np.random.default_rng(SEED).standard_normal(size) if start is None or start.shape != (size,) else start
     values, vectors = eigs(a, k=wanted, sigma=sigma, which="LM", v0=seed)
     values, vectors = _upper(values, vectors, count)
     values, vectors = polished(a, values, vectors)
