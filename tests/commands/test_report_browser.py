@@ -41,11 +41,11 @@ def browser():
 
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
-    """The Jeffcott rotor at ε = 0.3: its least log dec over 400-1000 rad/s is 0.069 (marginal), so the overall
-    verdict fails (exit 1) and the page is written all the same."""
+    """The Jeffcott rotor at ε = 0.3: its least log dec over 400-1000 rad/s is 0.069, so the overall verdict is
+    marginal (not a pass; exit 0, as ``stability`` exits on a marginal verdict)."""
     out = tmp_path_factory.mktemp("report")
     assert main(["report", str(EXAMPLE), "--out", str(out), "--no-progress",
-                 "--operating-range", "400:1000", "--set", "excitation.eps=0.3"]) == 1
+                 "--operating-range", "400:1000", "--set", "excitation.eps=0.3"]) == 0
     return out
 
 
@@ -69,7 +69,7 @@ def test_verdict_block_links_every_check_to_its_section(report):
     page = (report / "report.html").read_text()
     data = json.loads((report / "report.json").read_text())
     assert page.index('id="verdict"') < page.index("<h2 id=")
-    assert data["verdict"] == "fail"
+    assert data["verdict"] == "marginal" and 'class="verdict verdict-marginal"' in page
     checks = {r["check"]: r["verdict"] for r in data["verdicts"]}
     assert checks == {"critical speeds and separation": "pass",
                       "API 684 amplification factors and separation margins": "pass",

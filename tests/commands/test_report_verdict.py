@@ -56,7 +56,8 @@ def test_clearance_rule_is_three_quarters_of_the_radial_clearance():
 def test_marginal_is_not_a_pass():
     rows = [{"verdict": "pass"}, {"verdict": "not assessed"}]
     assert verdicts.overall(rows) == "pass"
-    assert verdicts.overall(rows + [{"verdict": "marginal"}]) == "fail"
+    assert verdicts.overall(rows + [{"verdict": "marginal"}]) == "marginal"
+    assert verdicts.overall(rows + [{"verdict": "marginal"}, {"verdict": "fail"}]) == "fail"
 
 
 def test_report_assesses_a_saved_design(tmp_path, capsys):

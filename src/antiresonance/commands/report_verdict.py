@@ -17,8 +17,8 @@ clearance                              the steady unbalance orbit (0-pk major se
 =====================================  ===========================================================================
 
 A check without its data (no operating range, no bearing clearance in the model) says ``not assessed`` and
-why; the overall verdict is ``fail`` when any check fails or is marginal, ``pass`` when every assessed check
-passes.
+why; the overall verdict is ``fail`` when any check fails, else ``marginal`` when one is marginal (exit status 0,
+as ``stability`` gives a marginal verdict), ``pass`` when every assessed check passes.
 """
 
 from __future__ import annotations
@@ -106,5 +106,7 @@ def clearance_row(stations, response, runup, section: str) -> dict:
 
 
 def overall(rows) -> str:
-    """``fail`` when a check fails or is marginal, else ``pass`` (checks not assessed are listed, not passed)."""
-    return FAIL if any(r["verdict"] in (FAIL, MARGINAL) for r in rows) else PASS
+    """``fail`` when a check fails, else ``marginal`` when one is marginal (not a pass: API 684 asks δ ≥ 0.1),
+    else ``pass`` (checks not assessed are listed, not passed)."""
+    verdicts = {r["verdict"] for r in rows}
+    return FAIL if FAIL in verdicts else MARGINAL if MARGINAL in verdicts else PASS

@@ -16,7 +16,7 @@ th { background: #f0f0f0; } td:first-child, th:first-child { text-align: left; }
 img { max-width: 100%; height: auto; display: block; margin: 0.5rem 0; }
 .fail { color: #b00; font-weight: bold; } .pass { color: #070; } p.note { font-size: 0.85rem; color: #555; }
 .verdict { border: 2px solid #070; padding: 0 0.8rem 0.5rem; margin: 1rem 0; }
-.verdict-fail { border-color: #b00; } .verdict h2 { border: none; margin-top: 0.6rem; }
+.verdict-fail { border-color: #b00; } .verdict-marginal { border-color: #b60; } .verdict h2 { border: none; margin-top: 0.6rem; }
 .verdict td.detail { white-space: normal; text-align: left; min-width: 24rem; } .verdict td.word { text-align: center; }
 .verdict th { text-align: left; }
 tr.check-pass td.word { color: #070; font-weight: bold; }
