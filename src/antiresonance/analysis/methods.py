@@ -190,15 +190,16 @@ def find_critical_speeds(model, count: int) -> list[tuple[str, float]]:
 
 
 def orbit_critical_speeds(model, count: int) -> list[tuple[str, float]]:
-    r"""Up to ``count`` critical speeds as one peak of the orbit each: the ones a design is for.
+    r"""Up to ``count`` critical speeds without the minor ones: the ones a design is for.
 
     :math:`R(\Omega)` is the largest major semi-axis of the steady unbalance orbit over the output stations.
-    Consecutive critical speeds of :func:`find_critical_speeds` within :data:`SPLIT` of each other are one
-    critical when R does not dip by more than :data:`DIP` below the smaller of its two values between them
-    (:data:`BETWEEN` speeds): the y and z
-    peaks of a split critical under one orbit peak, where the smaller one is often a minor peak of one
-    direction.  Each critical is the member where R is largest, labelled with every member's label.
-    Critical speeds farther apart, or with a dip between them, stay apart."""
+    A critical speed of :func:`find_critical_speeds` is *minor* beside a consecutive one within :data:`SPLIT`
+    when R there is below :data:`MINOR` of R at the other and R does not dip by more than :data:`DIP` below the
+    smaller of the two between them (:data:`BETWEEN` speeds): a peak of one direction on the flank of the
+    other's orbit peak (the ROSS tutorial rotor on plain bearings: z at 109 rad/s under the 111 rad/s orbit
+    peak).  A minor critical joins its neighbour; each group is the member where R is largest, labelled with
+    every member's label.  Critical speeds of comparable orbits (the y and z criticals of a split pair),
+    farther apart, or with a dip between them stay apart."""
     labelled = find_critical_speeds(model, 2 * count)
     if len(labelled) < 2:
         return labelled[:count]

@@ -23,17 +23,13 @@ def run(args) -> int:
     from ..analysis.linear.modes import modes
     from ..errors import InputError
 
-    count = None if args.count is None or args.count.strip().lower() == "all" else args.count
-    if count is not None:
-        if not count.strip().isdigit() or int(count) < 1:
-            raise InputError("--count", args.count, "must be an integer ≥ 1 (the number of eigenvalues listed) or "
-                                                    "'all'")
-        count = int(count)
+    text = (args.count or "").strip().lower()
+    if text not in ("", "all") and not (text.isdigit() and int(text) >= 1):
+        raise InputError("--count", args.count, "must be an integer ≥ 1 (the number of eigenvalues listed) or 'all'")
     spec = load(args)
     system = spec.model.system()
     states = 2 * system.n_dof
-    if states > LARGE_MODEL and args.count is None:
-        count = LARGE_DEFAULT
+    count = int(text) if text.isdigit() else LARGE_DEFAULT if not text and states > LARGE_MODEL else None
     if states > LARGE_MODEL and count is not None:  # the lowest modes only: shift-invert, no dense eigensolution
         from ..analysis.linear.eigen import lowest_modes
         from .common import stderr

@@ -86,13 +86,19 @@ def modal_basis(requested: int | None, system, basis: str = "ritz") -> int | Non
             raise InputError("--modes", requested, f"must be an integer in [1, {system.n_dof}] (the model's "
                                                    f"{system.n_dof} degrees of freedom)")
         return requested
-    if 2 * system.n_dof <= FULL_STATE_LIMIT:
-        return requested
-    from .common import stderr
+    size = default_basis_size(system)
+    if size is not None:
+        from .common import stderr
 
-    stderr(f"{2 * system.n_dof} states: Floquet on the lowest {DEFAULT_MODES} modes (truncation check reported; "
-           "--modes N, --basis to change)")
-    return DEFAULT_MODES
+        stderr(f"{2 * system.n_dof} states: Floquet on the lowest {size} modes (truncation check reported; "
+               "--modes N, --basis to change)")
+    return size
+
+
+def default_basis_size(system) -> int | None:
+    """The Floquet basis without ``--modes``: the full state (None) up to :data:`FULL_STATE_LIMIT` states, else
+    :data:`DEFAULT_MODES` modes."""
+    return None if 2 * system.n_dof <= FULL_STATE_LIMIT else DEFAULT_MODES
 
 
 def resolve_speed(text: str, model, announce=None) -> float:

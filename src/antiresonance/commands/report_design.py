@@ -63,13 +63,13 @@ def design_section(spec, excitation, origin: str, operating, unit, html, show_pr
     from ..plots.maps import stability_over_speed
     from .common import progress_bar
     from .design import check_lines, largest_peak_dof
-    from .options import DEFAULT_MODES, FULL_STATE_LIMIT
+    from .options import default_basis_size
 
     model, runup = spec.model, spec.runup
     (label, critical), = orbit_critical_speeds(model, 1)
     output = largest_peak_dof(model, critical, runup)
     system = model.system(critical)
-    n_modes = None if 2 * system.n_dof <= FULL_STATE_LIMIT else DEFAULT_MODES
+    n_modes = default_basis_size(system)
     name, factor = unit
     plain_law = excitation.scaled(0.0)
     fragments = [html.paragraph(

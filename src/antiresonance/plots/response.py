@@ -71,8 +71,6 @@ def response_figure(result, probes, *, unit: tuple[str, float] = ("rad/s", 1.0),
     """Bode (left: amplitude over phase) and polar (right) plots of the response read by ``probes``
     (:class:`~antiresonance.analysis.linear.probes.Probe`); a major-semi-axis probe has an amplitude and no
     phase.  ``operating`` (rad/s pair) is shaded."""
-    import math
-
     import matplotlib.pyplot as plt
 
     figure = plt.figure(figsize=(11.5, 6.0), layout="constrained")
@@ -86,9 +84,7 @@ def response_figure(result, probes, *, unit: tuple[str, float] = ("rad/s", 1.0),
             amplitude = probe.reading(result.station_names, result.complex_response)
             amplitude_ax.plot(np.asarray(result.speeds) / unit[1], amplitude * 1e6, lw=1.2, label=probe.name)
             continue
-        s, theta = result.station_names.index(probe.station), math.radians(probe.angle_deg)
-        phasor = (result.complex_response[:, s, 0] * math.cos(theta)
-                  + result.complex_response[:, s, 1] * math.sin(theta))
+        phasor = probe.phasor(result.station_names, result.complex_response)
         bode(result.speeds, phasor, axes=(amplitude_ax, phase_ax), unit=unit, label=probe.name)
         polar(phasor, result.speeds, ax=polar_ax, unit=unit, label=probe.name)
     critical_marks((amplitude_ax, phase_ax), marks, unit)

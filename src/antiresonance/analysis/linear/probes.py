@@ -47,14 +47,21 @@ class Probe:
         """``"major"`` or the angle in degrees (the JSON form)."""
         return "major" if self.angle_deg is None else self.angle_deg
 
+    def phasor(self, station_names, phasors: np.ndarray) -> np.ndarray:
+        """The complex reading ŷ cos θ + ẑ sin θ (module docstring) from station phasors (…, station, y|z), m; a
+        major-semi-axis probe has none (its reading has no phase)."""
+        if self.angle_deg is None:
+            raise ValueError(f"{self.name}: the orbit's major semi-axis has no phase")
+        s = list(station_names).index(self.station)
+        theta = math.radians(self.angle_deg)
+        return phasors[..., s, 0] * math.cos(theta) + phasors[..., s, 1] * math.sin(theta)
+
     def reading(self, station_names, phasors: np.ndarray) -> np.ndarray:
         """The probe's 0-pk amplitude (module docstring) from station phasors (…, station, y|z), m."""
-        s = list(station_names).index(self.station)
-        y, z = phasors[..., s, 0], phasors[..., s, 1]
         if self.angle_deg is None:
-            return ellipse_axes(y, z)[0]
-        theta = math.radians(self.angle_deg)
-        return np.abs(y * math.cos(theta) + z * math.sin(theta))
+            s = list(station_names).index(self.station)
+            return ellipse_axes(phasors[..., s, 0], phasors[..., s, 1])[0]
+        return np.abs(self.phasor(station_names, phasors))
 
 
 def default_probes(station_names) -> list[Probe]:
