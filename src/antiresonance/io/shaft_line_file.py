@@ -211,7 +211,7 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
     if run is None:
         runup = common.runup(data.get("runup"))
         run = (runup.speed_start, runup.speed_end)
-    loads = _StaticLoads(segments, names, tuple(added), data, rotor["gravity"])
+    loads = _static_loads(segments, names, tuple(added), data, rotor["gravity"])
     bearings = tuple(under(f"bearing[{k}]", _station_bearing, station=station, bearing=bearing, own=own,
                            clearance=clearance)
                      for k, (station, bearing, own, clearance)
@@ -225,30 +225,26 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
                      shear=rotor["shear_deformation"], output_names=rotor["outputs"] or ())
 
 
-class _StaticLoads:
-    """station → (W_y, W_z) N, each bearing station's static reaction under gravity on rigid supports at every
-    ``[[bearing]]`` station (:func:`~antiresonance.analysis.linear.static.static_reactions`), computed on the
-    first call: the default ``load`` of a geometry bearing.  g is ``[rotor] gravity``, 9.80665 m/s² where it is
-    0."""
+def _static_loads(segments, names, added, data: dict, gravity: float):
+    """A callable: station → (W_y, W_z) N, each bearing station's static reaction under gravity on rigid supports
+    at every ``[[bearing]]`` station (:func:`~antiresonance.analysis.linear.static.static_reactions`), computed on
+    its first call (only a geometry bearing without a ``load`` asks).  g is ``[rotor] gravity``, 9.80665 m/s²
+    where it is 0."""
+    from functools import cache
 
-    def __init__(self, segments, names, added, data: dict, gravity: float):
-        self.line = (segments, names, added)
-        self.stations = [item.get("station") for item in data.get("bearing") or [] if isinstance(item, dict)]
-        self.gravity = gravity
-        self.loads = None
+    stations = dict.fromkeys(item.get("station") for item in data.get("bearing") or [] if isinstance(item, dict))
 
-    def __call__(self) -> dict:
-        if self.loads is None:
-            from ..analysis.linear.static import STANDARD_GRAVITY
-            from ..analysis.methods import static_equilibrium
+    @cache
+    def loads() -> dict:
+        from ..analysis.linear.static import STANDARD_GRAVITY
+        from ..analysis.methods import static_equilibrium
 
-            segments, names, added = self.line
-            rigid = [[0.0] * 9]  # the supports' own stiffness does not enter (rigid supports)
-            line = ShaftLine(segments=segments, station_names=names, added_masses=added,
-                             bearings=tuple(StationBearing.from_rows(s, rigid) for s in dict.fromkeys(self.stations)))
-            result = static_equilibrium(line, self.gravity or STANDARD_GRAVITY)
-            self.loads = {row["station"]: row["load_N"] for row in result.bearings}
-        return self.loads
+        rigid = [[0.0] * 9]  # the supports' own stiffness does not enter (rigid supports)
+        line = ShaftLine(segments=segments, station_names=names, added_masses=added,
+                         bearings=tuple(StationBearing.from_rows(s, rigid) for s in stations))
+        return {row["station"]: row["load_N"] for row in static_equilibrium(line, gravity or STANDARD_GRAVITY).bearings}
+
+    return loads
 
 
 def build_shaft_line(data: dict, base: Path, allow_large: bool = False) -> ModelSpec:
