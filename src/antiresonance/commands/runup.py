@@ -19,6 +19,9 @@ def register(subparsers) -> None:
                         help="rerun at half the step and report the relative change of every peak")
     parser.add_argument("--history", type=number(0.0, low_open=True, high=None), metavar="DT",
                         help="also save the displacement history every DT seconds (in --out)")
+    parser.add_argument("--film", choices=("linear", "nonlinear"),
+                        help="bearing film: the linear coefficients, or the nonlinear Reynolds film of the bearing's "
+                             "geometry with its moving pads (default: the file's [runup] film, else linear)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--figure", metavar="FILE.png", help="write the envelope of the station whose orbit peaks "
                                                              "highest (and, with --history, its waterfall)")
@@ -29,23 +32,37 @@ def register(subparsers) -> None:
 def run(args) -> int:
     from ..analysis.methods import model_run_up
     from ..analysis.transient.runup import peak_changes
+    from ..io.common_sections import film_law
     from .guards import runup_steps
 
     spec = load(args)
+    law = args.film or film_law(spec.source.get("runup"))
     runup_steps(args, spec.runup, spec.control, spec.excitation, spec.model.n_dof)
+    if law == "nonlinear":
+        from ..analysis.transient.film_stepper import film_run_up, film_stepper
+        from ..io.bearing_cache import cached_film_table
+
+        film = getattr(spec.model, "film", None)
+        table = None if film is None else cached_film_table(film, spec.model.film_grid)
+        stepper = film_stepper(spec.model, spec.excitation, law, table)
+
+        def run_up(control, **options):
+            return film_run_up(stepper, spec.runup, control, **options)
+    else:
+        def run_up(control, **options):
+            return model_run_up(spec.model, spec.excitation, spec.runup, control, **options)
     convergence = None
     with progress_bar("run-up", not args.no_progress) as progress:
-        result = model_run_up(spec.model, spec.excitation, spec.runup, spec.control, history_interval=args.history,
-                           progress=progress)
+        result = run_up(spec.control, history_interval=args.history, progress=progress)
     if args.check_convergence:
         with progress_bar("run-up at half step", not args.no_progress) as progress:
-            fine = model_run_up(spec.model, spec.excitation, spec.runup, spec.control.halved(), progress=progress)
+            fine = run_up(spec.control.halved(), progress=progress)
         convergence = peak_changes(result, fine)
     summary = result.to_dict()
     stable, message = result.stable, result.message
     if result.stable and spec.excitation.active:
         stable, message = _parametric_verdict(spec, summary)
-    lines = [peak_table(result.peaks), message,
+    lines = [peak_table(result.peaks), message, *film_lines(result.film),
              f"step {result.step:.3e} s ({result.step_rule.get('limited_by', 'fixed')}), {result.n_steps} steps"]
     if convergence is not None:
         summary["convergence"] = convergence
@@ -57,6 +74,14 @@ def run(args) -> int:
                            unit(args, spec))
     emit(args, summary, result.to_xarray(), spec, "\n".join(lines), result.parameters)
     return 0 if stable else 1
+
+
+def film_lines(film: dict | None) -> list[str]:
+    """The nonlinear film's thinnest film and largest eccentricity per bearing, as lines."""
+    if film is None or film["law"] != "nonlinear":
+        return []
+    return [f"film at {row['station']}: thinnest {row['min_film_thickness_m'] * 1e6:.1f} µm, largest eccentricity "
+            f"ratio {row['max_eccentricity_ratio']:.3f}" for row in film["bearings"]]
 
 
 def _parametric_verdict(spec, summary: dict) -> tuple[bool, str]:

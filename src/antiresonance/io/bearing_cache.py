@@ -68,3 +68,34 @@ def cached_table(geometry: JournalBearing, load, grid: Grid, speeds, extrapolate
     except OSError:
         pass
     return dataclasses.replace(table, extrapolate=extrapolate, name=name), False
+
+
+FILM_SOURCES = ("film_table.py", "film_table_kernels.py")
+
+
+def cached_film_table(geometry: JournalBearing, grid: Grid):
+    """The :class:`~antiresonance.bearings.film_table.FilmTable` of ``geometry`` on ``grid``, built once and kept
+    as ``film-<key>.npz`` beside the speed tables (same key rule, the table's own modules included)."""
+    import numpy as np
+
+    from ..bearings import film_table
+
+    digest = hashlib.sha256(table_key(geometry, (), grid, ()).encode())
+    for name in FILM_SOURCES:
+        package = "antiresonance.bearings" if name == "film_table.py" else "antiresonance.solvers"
+        digest.update((resources.files(package) / name).read_bytes())
+    path = cache_dir() / f"film-{digest.hexdigest()}.npz"
+    if path.is_file():
+        with np.load(path) as stored:
+            return film_table.FilmTable(geometry, grid, film_table.Resolution(*map(int, stored["resolution"])),
+                                        stored["shapes"], stored["pads"], stored["values"], stored["sweeps"])
+    table = film_table.build(geometry, grid)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        partial = path.with_suffix(".partial.npz")
+        np.savez(partial, resolution=np.array(dataclasses.astuple(table.resolution)), shapes=table.shapes,
+                 pads=table.pads, values=table.values, sweeps=table.sweeps)
+        os.replace(partial, path)
+    except OSError:
+        pass
+    return table

@@ -31,6 +31,8 @@ RUNUP = {
     "acceleration": Key("number", "angular acceleration Ω̇", None, unit="rad/s**2", bounds="> 0", required=True),
     "amplitude_limit": Key("number", "orbit radius at which the run stops as failed, e.g. the bearing clearance",
                            None, unit="m", plausible=ORBIT, bounds="> 0"),
+    "film": Key("string", "bearing film of runup: the linear coefficients, or the nonlinear Reynolds film of the "
+                          "bearing's geometry (jeffcott: bearing.film)", "linear", choices=("linear", "nonlinear")),
 }
 SOLVER = {
     "points_per_period": Key("number", "RK4 steps per period of the fastest oscillation", 16.0, bounds="≥ 8"),
@@ -60,7 +62,14 @@ def excitation_section(data) -> Excitation:
 
 
 def runup(data) -> RunUp:
-    return under("runup", RunUp, **check_section(data, RUNUP, "runup"))
+    values = check_section(data, RUNUP, "runup")
+    values.pop("film")  # a choice of the run-up command: film_law
+    return under("runup", RunUp, **values)
+
+
+def film_law(data) -> str:
+    """``[runup] film`` of a file's parsed ``runup`` section."""
+    return check_section(data, RUNUP, "runup")["film"]
 
 
 def solver(data) -> StepControl:

@@ -41,6 +41,8 @@ ROTOR = {
     "diameter": Key("number", "shaft diameter D", unit="m", plausible=(1e-3, 10.0), bounds="> 0"),
     "unbalance_eccentricity": Key("number", "disc mass-centre offset δ", 0.0, unit="m",
                                   plausible=common.ECCENTRICITY, bounds="≥ 0"),
+    "gravity": Key("number", "g along −y (vertical): each bearing carries half the weight in a nonlinear-film run-up",
+                   9.80665, unit="m/s**2", plausible=(0.0, 100.0), bounds="≥ 0"),
 }
 BEARING = {
     "stiffness": Key("matrix", "K of one bearing, [[yy, yz], [zy, zz]] (or stiffness_relative)", unit="N/m"),
@@ -48,6 +50,11 @@ BEARING = {
     "damping": Key("matrix", "C of one bearing, [[yy, yz], [zy, zz]]", unit="N*s/m", required=True),
     "clearance": Key("number", "radial clearance: a run-up stops when the journal orbit passes it (default: none)",
                      unit="m", plausible=(1e-6, 1e-2), bounds="> 0"),
+    "film": Key("string", "bearing file (geometry, grid) of the Reynolds film for runup --film nonlinear; its load "
+                          "is replaced by half the rotor's weight"),
+    "pad_amplitude": Key("number", "d0 of the film's movable pads, d0 sin(Ω_ex t + phase), Ω_ex from [excitation]",
+                         0.0, unit="m", plausible=(0.0, 1e-2), bounds="≥ 0"),
+    "pad_phases_deg": Key("list", "one phase per pad of the film, degrees (default: all 0)", []),
 }
 SECTIONS = {**common.SHARED, "rotor": section("the rotor: disc, journals, shaft", ROTOR),
             "bearing": section("one bearing; two identical ones support the rotor", BEARING)}
@@ -91,13 +98,23 @@ def _bearing(bearing: dict, k: float) -> LinearBearing:
 
 
 def build_jeffcott(data: dict, base: Path, allow_large: bool = False) -> ModelSpec:
-    """The jeffcott model of a parsed file (``base``, ``allow_large``: unused, a jeffcott file names no other file
-    and computes nothing at load)."""
+    """The jeffcott model of a parsed file (``base``: the folder its ``bearing.film`` is relative to;
+    ``allow_large``: unused, a jeffcott file computes nothing at load)."""
     values = check_sections(data, SECTIONS)
-    rotor = values["rotor"]
+    rotor, bearing = values["rotor"], values["bearing"]
     k = _shaft_stiffness(rotor)
+    film = {}
+    if bearing["film"] is not None:
+        from .bearing_file import load_bearing_file
+
+        spec = load_bearing_file(base / bearing["film"])
+        film = {"film": spec.bearing, "film_grid": spec.grid}
+    elif bearing["pad_amplitude"]:
+        raise InputError("bearing.pad_amplitude", bearing["pad_amplitude"], "needs bearing.film (a geometry)")
     model = under("rotor", JeffcottRotor, disc_mass=rotor["disc_mass"], journal_mass=rotor["journal_mass"],
-                  shaft_stiffness=k, bearing=_bearing(values["bearing"], k),
+                  shaft_stiffness=k, bearing=_bearing(bearing, k),
                   unbalance_eccentricity=rotor["unbalance_eccentricity"],
-                  bearing_clearance=values["bearing"]["clearance"])
+                  bearing_clearance=bearing["clearance"], gravity=rotor["gravity"],
+                  pad_amplitude=bearing["pad_amplitude"],
+                  pad_phases_deg=tuple(float(p) for p in bearing["pad_phases_deg"]), **film)
     return common.model_spec("jeffcott", model, data)

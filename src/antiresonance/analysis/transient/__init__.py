@@ -9,6 +9,7 @@ May import: ``analysis.linear``, ``analysis.periodic`` (the Floquet verdict of a
 ``driver``       the one run-up driver: guards, envelope, verdict (growing whirl, clearance, numerical), result
 ``rk4_stepper``  stepper: RK4 on the assembled matrices of a ``RotorSystem``
 ``ttmm``         stepper: Newmark steps swept over a shaft line's stations (Transient Transfer Matrix Method)
+``film_stepper`` stepper: RK4 with the nonlinear Reynolds film of moving pads at the bearings (``film_run_up``)
 ===============  ==========================================================================================
 
 The names of the former module ``analysis.transient`` (now ``driver``) still resolve here for one release, with

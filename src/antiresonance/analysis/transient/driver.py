@@ -65,7 +65,7 @@ RING_SAMPLES_PER_PERIOD = 8  # samples of the ring per period of the fastest for
 FREE_FLOOR = 0.01  # a spectral peak outside the forced bands below this fraction of the largest is no free motion
 GROWTH_BLOCKS = 8  # most blocks of the samples whose amplitudes at the whirl frequency give its growth rate
 CONFIRM_SPACING = 0.02  # a suspicion within this fraction of a checked speed takes that Floquet check's answer
-VERDICTS = ("stable", "unstable", "amplitude limit", "numerical")
+VERDICTS = ("stable", "unstable", "amplitude limit", "numerical", "film contact")
 
 
 def envelope_curves(station_names, envelope: np.ndarray) -> dict[str, np.ndarray]:
@@ -101,6 +101,7 @@ class RunUpResult:
     verdict: str = "stable"
     growth: dict | None = None
     floquet_checks: tuple = ()
+    film: dict | None = None
 
     def curves(self) -> dict[str, np.ndarray]:
         """dof name (``disc_y`` …) → envelope vs speed, m."""
@@ -119,6 +120,8 @@ class RunUpResult:
             out["growth"] = self.growth
         if self.floquet_checks:
             out["floquet_checks"] = list(self.floquet_checks)
+        if self.film is not None:
+            out["film"] = self.film
         return out
 
     def to_xarray(self):

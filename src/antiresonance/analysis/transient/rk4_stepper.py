@@ -82,12 +82,8 @@ class AssembledState:
     h: float
 
 
-@dataclass(frozen=True, eq=False)
-class AssembledRK4:
-    """RK4 on the assembled matrices of ``system`` (module docstring)."""
-
-    system: RotorSystem
-    name: str = "rk4"
+class SystemStations:
+    """The output stations of a stepper's assembled ``system``: names and (ns, 2) indices of y and z."""
 
     @property
     def station_names(self) -> tuple[str, ...]:
@@ -96,6 +92,14 @@ class AssembledRK4:
     @property
     def stations(self) -> np.ndarray:
         return np.array([[s.iy, s.iz] for s in self.system.stations], dtype=np.int64).reshape(-1, 2)
+
+
+@dataclass(frozen=True, eq=False)
+class AssembledRK4(SystemStations):
+    """RK4 on the assembled matrices of ``system`` (module docstring)."""
+
+    system: RotorSystem
+    name: str = "rk4"
 
     @property
     def clearances(self) -> np.ndarray:

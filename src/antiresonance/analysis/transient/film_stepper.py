@@ -1,0 +1,380 @@
+r"""The run-up of a rotor on nonlinear fluid films: a :class:`~antiresonance.analysis.transient.stepper.Stepper`
+for the compiled kernel :func:`antiresonance.solvers.film_rk4.film_runup_chunk`.
+
+The rotor is an assembled :class:`~antiresonance.models.system.RotorSystem` whose bearing matrices are left
+out: every bearing slot carries a :class:`FilmBearing` instead (a Reynolds geometry, its film table, the
+static load it carries and its pads' motion), and the rotor's weight ``gravity`` (N per dof) acts on it.
+
+Static equilibrium at each speed of ``speeds``: each film carries its load (Newton on the table's force, from
+the direct solver's equilibrium), the other dofs follow from the rotor's stiffness with the journals held
+there.  The run starts from the equilibrium at its first speed, which must be > 0 (a film carries no load at
+rest), and records the motion about the equilibrium at the current speed.
+
+``law = "linear"`` integrates the same model with each film linearised at its (direct-solver) equilibrium at
+each speed: the linear run-up the nonlinear one is compared with.
+
+Step: the RK4 rule (:mod:`antiresonance.analysis.transient.rk4_stepper`) on the eigenvalues of the linearised
+system at the first, middle and last speed, and the pads' frequency among the forcing ones.  The film stiffens
+as the orbit grows, so a large orbit can need a smaller step: :func:`check_convergence` style step halving is
+the test (``runup --check-convergence``).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ...bearings.equilibrium import bearing_coefficients
+from ...bearings.film_table import FilmTable
+from ...bearings.reynolds import FilmModel
+from ...errors import InputError, require
+from ...models.system import RotorSystem
+from ...solvers import film_rk4
+from ...solvers.film_table_kernels import PAD_MOVABLE, PAD_PHASE
+from ...solvers.step_rule import StepControl, step_rule
+from .rk4_stepper import SystemStations, rk4_stability_radius
+from .stepper import RunUp, Steady
+
+LAWS = ("nonlinear", "linear")
+EQUILIBRIUM_SPEEDS = 121  # speeds at which the direct solver's equilibrium and coefficients are solved
+STATIC_SPEEDS = 801  # speeds of the table's static equilibrium q_0(Ω) that the recorded motion is taken about
+
+
+@dataclass(frozen=True, eq=False)
+class PadMotion:
+    """Movable pads at d_k(t) = ``amplitude`` sin(``omega_ex`` t + ``phases_deg``[k]) (m, rad/s, degrees; one phase
+    per pad, default all 0: the pads move together, as in the paper)."""
+
+    amplitude: float
+    omega_ex: float
+    phases_deg: tuple[float, ...] = ()
+
+    def __post_init__(self) -> None:
+        require(math.isfinite(self.amplitude) and self.amplitude >= 0, "amplitude", self.amplitude, "must be ≥ 0 m")
+        require(math.isfinite(self.omega_ex) and self.omega_ex >= 0, "omega_ex", self.omega_ex, "must be ≥ 0 rad/s")
+
+
+@dataclass(frozen=True, eq=False)
+class FilmBearing:
+    """A bearing slot's nonlinear film: its ``table``, the static ``load`` (W_y, W_z) N it carries, and its
+    pads' ``motion`` (None: at rest)."""
+
+    table: FilmTable
+    load: np.ndarray
+    motion: PadMotion | None = None
+
+    @property
+    def clearance(self) -> float:
+        return self.table.bearing.clearance
+
+    def pads(self) -> np.ndarray:
+        """The table's pad rows with the motion's phases (rad)."""
+        rows = self.table.pads.copy()
+        if self.motion is not None and self.motion.phases_deg:
+            phases = np.radians(np.asarray(self.motion.phases_deg, dtype=float))
+            require(phases.size == rows.shape[0], "phases_deg", list(self.motion.phases_deg),
+                    f"needs one phase per pad ({rows.shape[0]})")
+            rows[:, PAD_PHASE] = phases
+        return rows
+
+    def equilibrium(self, speed: float, start=None) -> np.ndarray:
+        """Journal position (m) where the table's film carries the load at ``speed`` (Newton from ``start``)."""
+        c = self.clearance
+        e = np.array(start, dtype=float)
+        for _ in range(30):
+            residual = self.table.force(speed, e) + self.load
+            if np.hypot(*residual) <= 1e-9 * np.hypot(*self.load):
+                return e
+            jac = np.empty((2, 2))
+            for j in range(2):
+                step = np.zeros(2)
+                step[j] = 1e-5 * c
+                jac[:, j] = (self.table.force(speed, e + step) - self.table.force(speed, e - step)) / (2e-5 * c)
+            e = e - np.linalg.solve(jac, residual)
+        raise InputError("load", self.load.tolist(), f"the film table found no equilibrium at {speed:g} rad/s")
+
+
+@dataclass(frozen=True, eq=False)
+class Linearised:
+    """Per equilibrium speed (``speeds``) and film: the direct solver's film force F_0, position e_0 and coefficients
+    K, C; q_0 (m, n) at ``static_speeds``: the static equilibrium of the run's law (for the linear law, e_0
+    interpolated as the law does; for the nonlinear one the table's own, solved densely, since the journal rises
+    fast at low speed and a coarse q_0 would show as motion)."""
+
+    speeds: np.ndarray
+    static_speeds: np.ndarray
+    static: np.ndarray
+    f0: np.ndarray
+    e0: np.ndarray
+    k: np.ndarray
+    c: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class FilmRK4(SystemStations):
+    """RK4 on ``system`` (its bearing matrices left out) with the nonlinear ``films`` at its bearing slots
+    (module docstring)."""
+
+    system: RotorSystem
+    films: tuple[FilmBearing, ...]
+    gravity: np.ndarray
+    law: str = "nonlinear"
+    name: str = "rk4-film"
+    speed_dependent = True
+    _cache: dict = field(default_factory=dict, repr=False)
+
+    def __post_init__(self) -> None:
+        require(self.law in LAWS, "film", self.law, f"must be one of {', '.join(LAWS)}")
+        require(len(self.films) == len(self.system.bearing_slots), "films", len(self.films),
+                f"needs one film per bearing slot ({len(self.system.bearing_slots)})")
+
+    @property
+    def clearances(self) -> np.ndarray:
+        """No orbit limit: the film itself stops the run at contact."""
+        return np.full(len(self.system.stations), np.inf)
+
+    @property
+    def parameters(self) -> dict:
+        out = dict(self.system.parameters)
+        out["film"] = self.law
+        return out
+
+    @property
+    def omega_ex(self) -> float:
+        return max((f.motion.omega_ex for f in self.films if f.motion is not None), default=0.0)
+
+    def linearised(self, runup: RunUp) -> Linearised:
+        """The static equilibrium and linear coefficients over the run's speeds (cached per run-up)."""
+        require(runup.speed_start > 0, "runup.speed_start", runup.speed_start,
+                "must be > 0 rad/s with a nonlinear film (a film carries no load at rest)")
+        key = (runup.speed_start, runup.speed_end)
+        if key not in self._cache:
+            self._cache[key] = _linearise(self, np.linspace(runup.speed_start, runup.speed_end, EQUILIBRIUM_SPEEDS))
+        return self._cache[key]
+
+    def _linear_system(self, lin: Linearised, index: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(M, C, K) with the films' coefficients at equilibrium speed ``index``."""
+        s = self.system
+        return (s.mass, s.damping + s.place_bearings(lin.c[:, index]), s.stiffness + s.place_bearings(lin.k[:, index]))
+
+    def _eigenvalues(self, lin: Linearised, index: int) -> np.ndarray:
+        mass, damping, stiffness = self._linear_system(lin, index)
+        n = mass.shape[0]
+        a = np.zeros((2 * n, 2 * n))
+        a[:n, n:] = np.eye(n)
+        a[n:, :n] = -np.linalg.solve(mass, stiffness)
+        a[n:, n:] = -np.linalg.solve(mass, damping)
+        return np.linalg.eigvals(a)
+
+    def step(self, excitation, runup: RunUp, control: StepControl) -> tuple[float, dict]:
+        if control.step is not None:
+            return control.step, {"rule": "fixed", "step_s": control.step}
+        lin = self.linearised(runup)
+        picks = sorted({0, lin.speeds.size // 2, lin.speeds.size - 1})
+        rule = step_rule(control.points_per_period, control.stability_factor, (runup.speed_end, self.omega_ex),
+                         [self._eigenvalues(lin, i) for i in picks])
+        return rule.step, {"rule": "min(kappa/|lambda|max, 2pi/(N omega_max))", "lambda_max_per_s": rule.lambda_max,
+                           "omega_max_rad_s": rule.omega_max, "kappa": rule.stability_factor,
+                           "N": rule.points_per_period, "limited_by": rule.limited_by}
+
+    def steady(self, excitation, runup: RunUp) -> Steady:
+        """The linearised films' steady unbalance response at the equilibrium speeds, and its peaks as the
+        criticals (``critical k``)."""
+        lin = self.linearised(runup)
+        s = self.system
+        radius = np.zeros((lin.speeds.size, len(s.stations)))
+        for i, speed in enumerate(lin.speeds):
+            mass, damping, stiffness = self._linear_system(lin, i)
+            dynamic = stiffness - speed ** 2 * mass + 1j * speed * damping
+            x = np.linalg.solve(dynamic, speed ** 2 * s.unbalance)
+            for k, st in enumerate(s.stations):
+                radius[i, k] = _major_semi_axis(x[st.iy], x[st.iz])
+        total = radius.max(axis=1)
+        peaks = [i for i in range(1, total.size - 1) if total[i] >= total[i - 1] and total[i] > total[i + 1]]
+        return Steady(lin.speeds, radius, [(f"critical {k + 1}", float(lin.speeds[i])) for k, i in enumerate(peaks)])
+
+    def stable_step(self, excitation) -> float:
+        lin = next(iter(self._cache.values()))
+        lam = np.concatenate([self._eigenvalues(lin, i) for i in (0, lin.speeds.size - 1)])
+        lam = lam[(lam.real < 0) & (np.abs(lam) > 0)]
+        return float(np.min(rk4_stability_radius(np.angle(lam)) / np.abs(lam))) if lam.size else np.inf
+
+    def growth_rate(self, speed: float, excitation) -> float:
+        """Largest real part of the linearised system's eigenvalues at the equilibrium speed nearest ``speed``."""
+        lin = next(iter(self._cache.values()))
+        return float(np.max(self._eigenvalues(lin, int(np.argmin(np.abs(lin.speeds - speed)))).real))
+
+    def start(self, excitation, runup: RunUp, h: float, initial_state=None):
+        lin = self.linearised(runup)
+        n = self.system.n_dof
+        x = np.zeros(2 * n)
+        x[:n] = lin.static[0]  # at rest in the static equilibrium of the first speed
+        if initial_state is not None:
+            x = np.array(initial_state, dtype=float)
+        state = FilmState(x, _operands(self, lin), runup, h, np.zeros(4), _new_track(len(self.films)))
+        self._cache["state"] = state  # the film summary of the run reads it
+        return state, 0.0
+
+    def advance(self, state, begin: int, end: int, recorder) -> int:
+        return film_rk4.film_runup_chunk(state.operands, state.runup.speed_start, state.runup.acceleration, state.h,
+                                         begin, end, state.x, recorder, state.info, state.track)
+
+
+@dataclass(frozen=True, eq=False)
+class FilmState:
+    x: np.ndarray
+    operands: film_rk4.FilmOperands
+    runup: RunUp
+    h: float
+    info: np.ndarray
+    track: np.ndarray
+
+
+def _new_track(count: int) -> np.ndarray:
+    track = np.zeros((count, 4))
+    track[:, film_rk4.TRACK_MIN_FILM] = np.inf
+    return track
+
+
+def _major_semi_axis(y: complex, z: complex) -> float:
+    """Major semi-axis of the ellipse traced by Re[(y, z) e^{iΩt}]."""
+    a = abs(y) ** 2 + abs(z) ** 2
+    b = abs(y * y + z * z)
+    return math.sqrt(0.5 * (a + b))
+
+
+def _linearise(stepper: FilmRK4, speeds: np.ndarray) -> Linearised:
+    s = stepper.system
+    nb = len(stepper.films)
+    f0, e0 = np.zeros((nb, speeds.size, 2)), np.zeros((nb, speeds.size, 2))
+    k, c = np.zeros((nb, speeds.size, 2, 2)), np.zeros((nb, speeds.size, 2, 2))
+    for b, film in enumerate(stepper.films):
+        model = FilmModel(film.table.bearing, film.table.grid)
+        for i, speed in enumerate(speeds):
+            direct = bearing_coefficients(model, float(speed), film.load)
+            e0[b, i] = direct.position
+            k[b, i], c[b, i] = direct.stiffness, direct.damping
+            f0[b, i] = -film.load
+    if stepper.law == "linear":
+        static_speeds, journals = speeds, np.transpose(e0, (1, 0, 2))
+    else:
+        static_speeds = np.linspace(speeds[0], speeds[-1], STATIC_SPEEDS)
+        journals = np.zeros((static_speeds.size, nb, 2))
+        for b, film in enumerate(stepper.films):
+            start = e0[b, 0]
+            for i, speed in enumerate(static_speeds):
+                start = journals[i, b] = film.equilibrium(float(speed), start)
+    static = np.array([_static_displacements(s, stepper.gravity, journals[i]) for i in range(static_speeds.size)])
+    return Linearised(speeds, static_speeds, static, f0, e0, k, c)
+
+
+def _static_displacements(system: RotorSystem, gravity: np.ndarray, journals: np.ndarray) -> np.ndarray:
+    """q_0 with the journal dofs at ``journals`` (nb, 2) m and the rest in equilibrium under the rotor's weight
+    and stiffness (K_ff q_f = f_f − K_fj q_j)."""
+    n = system.n_dof
+    fixed = [i for slot in system.bearing_slots for i in (slot.iy, slot.iz)]
+    free = [i for i in range(n) if i not in fixed]
+    q = np.zeros(n)
+    q[fixed] = np.asarray(journals, dtype=float).reshape(-1)
+    if free:
+        k = system.stiffness
+        q[free] = np.linalg.solve(k[np.ix_(free, free)], gravity[free] - k[np.ix_(free, fixed)] @ q[fixed])
+    return q
+
+
+def _operands(stepper: FilmRK4, lin: Linearised) -> film_rk4.FilmOperands:
+    s = stepper.system
+    inv = np.linalg.inv(s.mass)
+    shapes, tables, pads, rows = [], [], [], []
+    resolution = {f.table.values.shape[1:] for f in stepper.films}
+    require(len(resolution) == 1, "films", sorted(resolution), "the films' tables must share one resolution")
+    for b, (slot, film) in enumerate(zip(s.bearing_slots, stepper.films)):
+        first = sum(len(p) for p in pads)
+        offset = len(shapes)
+        film_pads = film.pads()
+        film_pads[:, 0] += offset
+        shapes.extend(film.table.shapes)
+        tables.extend(film.table.values)
+        pads.append(film_pads)
+        motion = film.motion
+        amplitude = 0.0 if motion is None else motion.amplitude / film.clearance
+        if amplitude > 0 and not np.any(film_pads[:, PAD_MOVABLE] > 0):
+            raise InputError("pad_motion", motion.amplitude, f"bearing {slot.name!r} has no movable pads")
+        law = film_rk4.LAW_NONLINEAR if stepper.law == "nonlinear" else film_rk4.LAW_LINEAR
+        rows.append([film.clearance, film.table.force_unit, amplitude, law, slot.iy, slot.iz, slot.count,
+                     first, first + len(film_pads)])
+    force = inv @ s.unbalance
+    table = stepper.films[0].table
+    return film_rk4.FilmOperands(
+        np.ascontiguousarray(inv @ s.stiffness), np.ascontiguousarray(inv @ s.damping),
+        np.ascontiguousarray(force.real), np.ascontiguousarray(force.imag), inv @ stepper.gravity,
+        np.ascontiguousarray(inv), np.array(rows, dtype=float), np.ascontiguousarray(np.array(tables)),
+        np.array(shapes, dtype=float), np.concatenate(pads), float(stepper.omega_ex), table.w_min, table.power,
+        lin.speeds, lin.static_speeds, lin.static, lin.f0, lin.e0, lin.k, lin.c)
+
+
+def film_summary(stepper: FilmRK4, state: FilmState) -> dict:
+    """JSON ``"film"``: per bearing its thinnest film (m) and largest eccentricity ratio over the run, and the
+    contact that stopped it, if any."""
+    rows = []
+    for b, (slot, film) in enumerate(zip(stepper.system.bearing_slots, stepper.films)):
+        track = state.track[b]
+        rows.append({"station": slot.name, "min_film_thickness_m": float(track[0] * film.clearance)
+                     if np.isfinite(track[0]) else None,
+                     "max_eccentricity_ratio": float(track[2]), "time_of_min_film_s": float(track[1])})
+    out = {"law": stepper.law, "bearings": rows}
+    if state.info[film_rk4.INFO_STATUS] != 0:
+        b = int(state.info[film_rk4.INFO_BEARING])
+        t = float(state.info[film_rk4.INFO_TIME])
+        out["contact"] = {"station": stepper.system.bearing_slots[b].name, "time_s": t,
+                          "speed_rad_s": state.runup.speed_start + state.runup.acceleration * t,
+                          "min_film_over_clearance": float(state.info[film_rk4.INFO_FILM])}
+    return out
+
+
+def film_run_up(stepper: FilmRK4, runup: RunUp, control: StepControl = StepControl(),
+                history_interval: float | None = None, progress=None):
+    """Integrate ``stepper`` through ``runup`` (:func:`~antiresonance.analysis.transient.driver.integrate`) and
+    return its :class:`~antiresonance.analysis.transient.driver.RunUpResult` with the ``film`` summary
+    (:func:`film_summary`); a film contact is the verdict ``"film contact"``, in words."""
+    from dataclasses import replace
+
+    from ...bearings.excitation import Excitation
+    from .driver import integrate
+
+    result = integrate(stepper, Excitation(), runup, control, history_interval=history_interval, progress=progress)
+    film = film_summary(stepper, stepper._cache["state"])
+    if "contact" in film:
+        hit = film["contact"]
+        message = (f"film contact: at {hit['station']} the film thinned below {stepper.films[0].table.w_min:g} of "
+                   f"the clearance (the film table's limit) at t = {hit['time_s']:.3f} s, Ω = "
+                   f"{hit['speed_rad_s']:.1f} rad/s; the run stopped there")
+        return replace(result, stable=False, verdict="film contact", message=message, film=film)
+    return replace(result, film=film)
+
+
+def film_stepper(model, excitation, law: str, table: FilmTable) -> FilmRK4:
+    """The :class:`FilmRK4` of ``model`` (a Jeffcott rotor with a ``film`` geometry): its two bearings carry half
+    the weight each, its movable pads move at ``model.pad_amplitude`` and ``excitation.omega_ex``.  ``table``:
+    the film's :class:`FilmTable` (:func:`antiresonance.io.bearing_cache.cached_film_table` of ``model.film``)."""
+    from ...models.jeffcott import JeffcottRotor
+
+    if not isinstance(model, JeffcottRotor):
+        raise InputError("runup.film", law, "the nonlinear film run-up is available for jeffcott models (a shaft "
+                                            "line's is not built yet: use film = 'linear')")
+    if model.film is None:
+        raise InputError("bearing.film", None, "runup --film nonlinear needs the bearing's geometry: bearing.film = "
+                                               "'a bearing file'")
+    if excitation.active:
+        raise InputError("excitation.eps", excitation.eps, "the nonlinear film moves its pads (bearing.pad_amplitude "
+                                                           "at excitation.omega_ex); the sine law (eps) is the linear "
+                                                           "film's: set eps = 0")
+    motion = None
+    if model.pad_amplitude > 0:
+        require(excitation.omega_ex > 0, "excitation.omega_ex", excitation.omega_ex,
+                "must be > 0 rad/s with bearing.pad_amplitude > 0")
+        motion = PadMotion(model.pad_amplitude, excitation.omega_ex, model.pad_phases_deg)
+    film = FilmBearing(table, model.bearing_load(), motion)
+    return FilmRK4(model.system(), (film,), model.weight(), law)

@@ -1,0 +1,223 @@
+r"""Compiled fixed-step RK4 for run-ups of a rotor on nonlinear fluid films (moving pads included).
+
+Solves, with x = [q, q̇],
+
+.. math::
+
+    \ddot q = M^{-1}\Bigl(f_g + \operatorname{Re}[u\,e^{i\varphi}(\Omega^2 - i\dot\Omega)] - K_r q - C_r\dot q
+              + \sum_b n_b B_b\,\mathbf F_b(\mathbf e_b, \dot{\mathbf e}_b, \Omega, d_b(t), \dot d_b(t))\Bigr),
+
+:math:`\Omega = \Omega_s + \dot\Omega t`, :math:`\varphi = \Omega_s t + \dot\Omega t^2/2`, with f_g the weight,
+K_r, C_r the rotor's own matrices, and for every bearing b (acting n_b times at the journal dofs B_b) its
+film force, by one of two laws:
+
+* ``LAW_NONLINEAR``: the tabulated Reynolds film (:mod:`antiresonance.solvers.film_table_kernels`) with the
+  movable pads at :math:`d_k(t) = d_0\sin(\Omega_{ex}t + \phi_k)`;
+* ``LAW_LINEAR``: the same film linearised at its static equilibrium at each speed,
+  :math:`\mathbf F = \mathbf F_0(\Omega) - K(\Omega)(\mathbf e - \mathbf e_0(\Omega)) - C(\Omega)\dot{\mathbf e}`
+  (coefficients interpolated linearly in Ω): the linear run-up of the same model, for comparison.
+
+What is recorded is the motion about the static equilibrium at the current speed,
+:math:`q - q_0(\Omega)` (interpolated in Ω), so that the envelope is the orbit a probe reads.  Per bearing it
+tracks the thinnest film (fraction of c) and the largest eccentricity ratio |e|/c over the run; a film that
+leaves the table (thinner than its w_min) stops the run with the bearing, time and film in ``info``.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from numba import njit
+
+from .envelope import BATCH, STATUS, STATUS_AMPLITUDE_LIMIT, drain, stage
+from .film_table_kernels import STATUS_OK, bearing_force
+
+LAW_NONLINEAR, LAW_LINEAR = 0, 1
+# columns of FilmOperands.bearings
+B_CLEARANCE, B_UNIT, B_AMPLITUDE, B_LAW, B_IY, B_IZ, B_COUNT, B_PAD0, B_PAD1 = range(9)
+# entries of the info array
+INFO_STATUS, INFO_BEARING, INFO_TIME, INFO_FILM = range(4)
+# columns of the film track (per bearing)
+TRACK_MIN_FILM, TRACK_MIN_TIME, TRACK_MAX_ECC, TRACK_MAX_TIME = range(4)
+
+
+class FilmOperands(NamedTuple):
+    """What :func:`film_runup_chunk` integrates (SI; see the module docstring).
+
+    ``stiffness``, ``damping`` (n, n) M⁻¹K_r and M⁻¹C_r; ``force_re``/``force_im`` (n,) M⁻¹u; ``gravity`` (n,)
+    M⁻¹f_g; ``inverse_mass`` (n, n); ``bearings`` (nb, 9) rows [c, 6μR⁴/c², d0/c, law, iy, iz, count, first pad,
+    end pad]; ``tables``, ``shapes``, ``pads`` the film tables of all bearings (pads of bearing b in rows
+    first..end); ``omega_ex`` the pads' frequency; ``speeds`` (ns,) the speeds of the linear law's ``f0`` (nb, ns,
+    2), ``e0`` (nb, ns, 2), ``k`` and ``c`` (nb, ns, 2, 2); ``static_speeds`` (m,) those of ``static`` (m, n), q_0."""
+
+    stiffness: np.ndarray
+    damping: np.ndarray
+    force_re: np.ndarray
+    force_im: np.ndarray
+    gravity: np.ndarray
+    inverse_mass: np.ndarray
+    bearings: np.ndarray
+    tables: np.ndarray
+    shapes: np.ndarray
+    pads: np.ndarray
+    omega_ex: float
+    w_min: float
+    power: float
+    speeds: np.ndarray
+    static_speeds: np.ndarray
+    static: np.ndarray
+    f0: np.ndarray
+    e0: np.ndarray
+    k: np.ndarray
+    c: np.ndarray
+
+
+@njit(cache=True, inline="always")
+def _bracket(speeds, omega):
+    """(index i, weight w) so that a value at ω is (1 − w) v[i] + w v[i + 1] (held beyond the ends)."""
+    n = speeds.shape[0]
+    if n == 1 or omega <= speeds[0]:
+        return 0, 0.0
+    if omega >= speeds[n - 1]:
+        return n - 2, 1.0
+    lo, hi = 0, n - 1
+    while hi - lo > 1:
+        mid = (lo + hi) // 2
+        if speeds[mid] <= omega:
+            lo = mid
+        else:
+            hi = mid
+    return lo, (omega - speeds[lo]) / (speeds[lo + 1] - speeds[lo])
+
+
+@njit(cache=True)
+def _derivative(ops, t, omega_start, accel, x, out, film, work, disp, rate, info, track):
+    """out = ẋ at time t; returns False when a film left its table (``info`` then says where)."""
+    n = ops.force_re.shape[0]
+    omega = omega_start + accel * t
+    phi = omega_start * t + 0.5 * accel * t * t
+    e_re, e_im = math.cos(phi), math.sin(phi)
+    z_re = e_re * omega * omega + e_im * accel
+    z_im = e_im * omega * omega - e_re * accel
+    for i in range(n):
+        out[i] = x[n + i]
+        s = ops.gravity[i] + ops.force_re[i] * z_re - ops.force_im[i] * z_im
+        for j in range(n):
+            s -= ops.stiffness[i, j] * x[j] + ops.damping[i, j] * x[n + j]
+        out[n + i] = s
+    theta = ops.omega_ex * t
+    ok = True
+    for b in range(ops.bearings.shape[0]):
+        row = ops.bearings[b]
+        c = row[B_CLEARANCE]
+        iy, iz = int(row[B_IY]), int(row[B_IZ])
+        ey, ez, vy, vz = x[iy], x[iz], x[n + iy], x[n + iz]
+        if int(row[B_LAW]) == LAW_LINEAR:
+            i0, w = _bracket(ops.speeds, omega)
+            i1 = min(i0 + 1, ops.speeds.shape[0] - 1)
+            dy = ey - ((1 - w) * ops.e0[b, i0, 0] + w * ops.e0[b, i1, 0])
+            dz = ez - ((1 - w) * ops.e0[b, i0, 1] + w * ops.e0[b, i1, 1])
+            for r in range(2):
+                kr0 = (1 - w) * ops.k[b, i0, r, 0] + w * ops.k[b, i1, r, 0]
+                kr1 = (1 - w) * ops.k[b, i0, r, 1] + w * ops.k[b, i1, r, 1]
+                cr0 = (1 - w) * ops.c[b, i0, r, 0] + w * ops.c[b, i1, r, 0]
+                cr1 = (1 - w) * ops.c[b, i0, r, 1] + w * ops.c[b, i1, r, 1]
+                film[r] = ((1 - w) * ops.f0[b, i0, r] + w * ops.f0[b, i1, r]
+                           - kr0 * dy - kr1 * dz - cr0 * vy - cr1 * vz)
+        else:
+            first, end = int(row[B_PAD0]), int(row[B_PAD1])
+            amplitude = row[B_AMPLITUDE]
+            for k in range(end - first):
+                pad = ops.pads[first + k]
+                if pad[3] > 0 and amplitude > 0:
+                    arg = theta + pad[4]
+                    disp[k] = amplitude * math.sin(arg)
+                    rate[k] = amplitude * ops.omega_ex * math.cos(arg)
+                else:
+                    disp[k] = 0.0
+                    rate[k] = 0.0
+            status, thinnest, _ = bearing_force(ops.tables, ops.shapes, ops.pads[first:end], ops.w_min, ops.power,
+                                                omega, ey / c, ez / c, vy / c, vz / c, disp[:end - first],
+                                                rate[:end - first], film, work)
+            if thinnest < track[b, TRACK_MIN_FILM]:
+                track[b, TRACK_MIN_FILM] = thinnest
+                track[b, TRACK_MIN_TIME] = t
+            if status != STATUS_OK:
+                info[INFO_STATUS] = status
+                info[INFO_BEARING] = b
+                info[INFO_TIME] = t
+                info[INFO_FILM] = thinnest
+                ok = False
+            film[0] *= row[B_UNIT]
+            film[1] *= row[B_UNIT]
+        eccentricity = math.sqrt(ey * ey + ez * ez) / c
+        if eccentricity > track[b, TRACK_MAX_ECC]:
+            track[b, TRACK_MAX_ECC] = eccentricity
+            track[b, TRACK_MAX_TIME] = t
+        count = row[B_COUNT]
+        for i in range(n):
+            out[n + i] += count * (ops.inverse_mass[i, iy] * film[0] + ops.inverse_mass[i, iz] * film[1])
+    return ok
+
+
+@njit(cache=True)
+def film_runup_chunk(ops, omega_start, accel, h, step_begin, step_end, x, rec, info, track):
+    """Advance steps [``step_begin``, ``step_end``) of h (s); ``x`` (2n,) [q, q̇] m, m/s in place, ``rec`` a
+    :class:`~antiresonance.solvers.envelope.Recorder` of q − q_0(Ω), ``info`` (4,) and ``track`` (nb, 4) (module
+    docstring).  Returns the next step to take (earlier than ``step_end`` when the run stopped)."""
+    n = ops.force_re.shape[0]
+    m2 = 2 * n
+    k1 = np.empty(m2)
+    k2 = np.empty(m2)
+    k3 = np.empty(m2)
+    k4 = np.empty(m2)
+    xs = np.empty(m2)
+    dq = np.empty(n)
+    film = np.empty(2)
+    work = np.empty(14)
+    most = 1
+    for b in range(ops.bearings.shape[0]):
+        most = max(most, int(ops.bearings[b, B_PAD1] - ops.bearings[b, B_PAD0]))
+    disp = np.empty(most)
+    rate = np.empty(most)
+    tr = rec.track.copy()
+    batch = np.empty((BATCH, 2 + 2 * rec.stations.shape[0]))
+    staged = 0
+    half = 0.5 * h
+    for step in range(step_begin, step_end):
+        t0 = step * h
+        ok = _derivative(ops, t0, omega_start, accel, x, k1, film, work, disp, rate, info, track)
+        for i in range(m2):
+            xs[i] = x[i] + half * k1[i]
+        ok &= _derivative(ops, t0 + half, omega_start, accel, xs, k2, film, work, disp, rate, info, track)
+        for i in range(m2):
+            xs[i] = x[i] + half * k2[i]
+        ok &= _derivative(ops, t0 + half, omega_start, accel, xs, k3, film, work, disp, rate, info, track)
+        for i in range(m2):
+            xs[i] = x[i] + h * k3[i]
+        ok &= _derivative(ops, t0 + h, omega_start, accel, xs, k4, film, work, disp, rate, info, track)
+        if not ok:  # a film left its table: stop as at a limit (the driver's words are replaced by the caller's)
+            if staged > 0:
+                drain(rec, tr, batch, staged, step - staged)
+            rec.counters[STATUS] = STATUS_AMPLITUDE_LIMIT
+            rec.track[:] = tr
+            return step
+        for i in range(m2):
+            x[i] += h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+        t1 = t0 + h
+        i0, w = _bracket(ops.static_speeds, omega_start + accel * t1)
+        i1 = min(i0 + 1, ops.static_speeds.shape[0] - 1)
+        for i in range(n):
+            dq[i] = x[i] - ((1 - w) * ops.static[i0, i] + w * ops.static[i1, i])
+        stage(rec.stations, batch, staged, dq, t1, omega_start * t1 + 0.5 * accel * t1 * t1)
+        staged += 1
+        if staged == BATCH or step == step_end - 1:
+            stop = drain(rec, tr, batch, staged, step + 1 - staged)
+            staged = 0
+            if stop >= 0:
+                rec.track[:] = tr
+                return stop + 1
+    rec.track[:] = tr
+    return step_end
