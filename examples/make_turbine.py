@@ -97,6 +97,18 @@ def clearance_of(table: Path) -> float:
     return float(tomllib.loads((HERE.parent / source).read_text())["bearing"]["clearance"])
 
 
+def film_keys(table: Path) -> list[str]:
+    """The ``film`` (and ``film_set``) lines naming the bearing file and overrides a table was computed from, for
+    ``runup --film nonlinear``."""
+    words = command_of(table).split()
+    source = next(word for word in words if word.endswith(".toml"))
+    sets = [words[k + 1] for k, word in enumerate(words) if word == "--set"]
+    lines = [f'film = "{Path(source).name}"   # the geometry the table came from: runup --film nonlinear']
+    if sets:
+        lines.append("film_set = [" + ", ".join(f'"{s}"' for s in sets) + "]")
+    return lines
+
+
 def toml_text(variant: Variant) -> str:
     diameter = variant.body_diameter
     body_mass, _ = body_mass_and_polar(diameter)
@@ -125,6 +137,7 @@ def toml_text(variant: Variant) -> str:
         out += ["[[bearing]]", f'station = "{name}"', f'name = "bearing #{k} ({variant.bearings})"',
                 f"clearance = {clearance_of(path):.6g}   # m, radial (set) clearance: a run-up stops at it",
                 'extrapolate = "hold"   # outside the tabulated speeds: the end values (the film needs speed)',
+                *film_keys(path),
                 f"# examples/data/{table}: {command_of(path)}",
                 "# [speed rad/s, kyy, kyz, kzy, kzz N/m, cyy, cyz, czy, czz N·s/m]", "coefficients = ["]
         out += ["  [" + ", ".join(f"{v:.6g}" for v in row) + "]," for row in bearing_rows(path)]

@@ -80,6 +80,68 @@ def test_refusals_name_the_field(spec, table):
     with pytest.raises(InputError, match="speed_start"):
         film_run_up(film_stepper(spec.model, spec.excitation, "nonlinear", table), RunUp(0.0, 100.0, 20.0))
     shaft = load_model(Path(__file__).parents[2] / "examples" / "turbine.toml")
-    with pytest.raises(InputError, match="jeffcott"):
+    with pytest.raises(InputError, match="every bearing.s geometry"):
         film_stepper(shaft.model, shaft.excitation, "nonlinear", table)
     assert math.isfinite(spec.model.bearing_load()[0])
+
+
+@pytest.fixture(scope="module")
+def turbine():
+    from antiresonance.analysis.transient.film_stepper import film_geometries
+    from antiresonance.io.bearing_cache import cached_film_table
+
+    spec = load_model(Path(__file__).parents[2] / "examples" / "turbine_paper_bearing.toml")
+    return spec, [cached_film_table(g, grid) for g, grid in film_geometries(spec.model)]
+
+
+def test_shaft_line_reduction_keeps_the_steady_response(turbine):
+    """The Craig-Bampton model of the Table 2 turbine (4 journal dofs + the interior modes below 4800 rad/s)
+    against the full 244-dof shaft line with the same film coefficients, 30-1600 rad/s: every station's steady
+    orbit within 2.5 % of its peak at every speed, the peaks within 1 % (measured: 2.1 % / 0.9 %)."""
+    spec, tables = turbine
+    runup = RunUp(30.0, 1600.0, 10.0)
+    stepper = film_stepper(spec.model, spec.excitation, "linear", tables, runup)
+    lin = stepper.linearised(runup)
+    reduced = stepper.steady(spec.excitation, runup).radius
+    line, system = spec.model, spec.model.system(0.0)
+    full = np.zeros_like(reduced)
+    for i, speed in enumerate(lin.speeds):
+        stiffness = system.stiffness + system.place_bearings(lin.k[:, i])
+        damping = speed * line.gyroscopic_matrix + system.place_bearings(lin.c[:, i])
+        x = np.linalg.solve(stiffness - speed ** 2 * system.mass + 1j * speed * damping,
+                            speed ** 2 * system.unbalance)
+        for k, station in enumerate(system.stations):
+            y, z = x[station.iy], x[station.iz]
+            full[i, k] = math.sqrt(0.5 * (abs(y) ** 2 + abs(z) ** 2 + abs(y * y + z * z)))
+    assert np.max(np.abs(reduced - full) / full.max(axis=0)) < 0.025
+    np.testing.assert_allclose(reduced.max(axis=0), full.max(axis=0), rtol=0.01)
+    assert [f.load[0] for f in stepper.films] == pytest.approx([-26968.3, -26968.3], rel=1e-4)  # static reactions
+
+
+def test_shaft_line_needs_every_film(turbine):
+    spec, tables = turbine
+    from dataclasses import replace
+
+    model = replace(spec.model, films=(spec.model.films[0], None))
+    with pytest.raises(InputError, match="bearing #2"):
+        film_stepper(model, spec.excitation, "nonlinear", tables[:1], RunUp(100.0, 200.0, 10.0))
+
+
+def test_turbine_small_unbalance_nonlinear_equals_linear(turbine):
+    """The Table 2 turbine at 5 % of its unbalance through the 1st critical (250-380 rad/s, static ε ≈ 0.9): the
+    nonlinear film's peaks within 1 % of the linearised film's (measured: ≤ 0.2 %).  At the full unbalance they
+    differ by 1-8 % (the journal orbit is 0.1 c where the film is 0.1 c thick): the film's nonlinearity."""
+    from dataclasses import replace
+
+    spec, tables = turbine
+    model = replace(spec.model, unbalances=tuple(replace(u, magnitude=0.05 * u.magnitude)
+                                                 for u in spec.model.unbalances))
+    runup = RunUp(250.0, 380.0, 10.0)
+    results = [film_run_up(film_stepper(model, spec.excitation, law, tables, runup), runup)
+               for law in ("linear", "nonlinear")]
+    assert [r.verdict for r in results] == ["stable", "stable"]
+    linear, nonlinear = (_peaks(r) for r in results)
+    shared = [key for key in linear if key in nonlinear and key[0].endswith("_r")]
+    assert len(shared) == 5
+    for key in shared:
+        assert nonlinear[key] == pytest.approx(linear[key], rel=0.01), key

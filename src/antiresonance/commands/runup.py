@@ -39,12 +39,11 @@ def run(args) -> int:
     law = args.film or film_law(spec.source.get("runup"))
     runup_steps(args, spec.runup, spec.control, spec.excitation, spec.model.n_dof)
     if law == "nonlinear":
-        from ..analysis.transient.film_stepper import film_run_up, film_stepper
+        from ..analysis.transient.film_stepper import film_geometries, film_run_up, film_stepper
         from ..io.bearing_cache import cached_film_table
 
-        film = getattr(spec.model, "film", None)
-        table = None if film is None else cached_film_table(film, spec.model.film_grid)
-        stepper = film_stepper(spec.model, spec.excitation, law, table)
+        tables = [cached_film_table(geometry, grid) for geometry, grid in film_geometries(spec.model)]
+        stepper = film_stepper(spec.model, spec.excitation, law, tables, spec.runup)
 
         def run_up(control, **options):
             return film_run_up(stepper, spec.runup, control, **options)

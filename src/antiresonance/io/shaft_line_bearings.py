@@ -86,6 +86,12 @@ BEARING = {
                                  "hold for a geometry)", choices=EXTRAPOLATION),
     "excitation": Key("section", "this bearing's own pad motion; every moving bearing moves at the same Ω_ex",
                       keys=EXCITATION, defaults_from="excitation"),
+    "film": Key("string", "bearing file (geometry, grid) of the Reynolds film for runup --film nonlinear, e.g. the "
+                          "one a table came from (default: a geometry bearing's own file)"),
+    "film_set": Key("names", "KEY=VALUE overrides of the film's bearing file, as --set (e.g. 'bearing.preload=0.75')"),
+    "pad_amplitude": Key("number", "d0 of the film's movable pads in a nonlinear run-up, d0 sin(Ω_ex t + phase)",
+                         0.0, unit="m", plausible=(0.0, 1e-2), bounds="≥ 0"),
+    "pad_phases_deg": Key("list", "one phase per pad of the film, degrees (default: all 0)", []),
 }
 GEOMETRY_ONLY = ("load", "speeds", "grid")
 LOW_SPEED_FRACTION = 1 / 200  # default first speed of a geometry's table on a run from rest, × its last speed
@@ -202,3 +208,24 @@ def station_bearings(data: dict, base: Path, run: tuple[float, float], allow_lar
         out.append((values["station"], bearing, {**default, **item["excitation"]} if "excitation" in item else None,
                     clearance))
     return out
+
+
+def station_films(data: dict, base: Path) -> tuple:
+    """Per ``[[bearing]]`` of ``data``: its nonlinear film ``(geometry, grid, pad amplitude m, pad phases deg)``
+    from its ``film`` key, else from a ``geometry`` bearing file, else None."""
+    out = []
+    for k, item in enumerate(data.get("bearing") or []):
+        values = check_section(item, BEARING, f"bearing[{k}]")
+        given = values["film"] or (item["geometry"] if isinstance(item.get("geometry"), str) else None)
+        if given is None:
+            if values["pad_amplitude"]:
+                raise InputError(f"bearing[{k}].pad_amplitude", values["pad_amplitude"], "needs film (a bearing file)")
+            out.append(None)
+            continue
+        try:
+            spec = bearing_file.load_bearing_file(base / given, list(values["film_set"] or ()))
+        except InputError as error:
+            raise InputError(f"bearing[{k}].film", given, f"{error.key} = {error.value!r}: {error.allowed}") from None
+        out.append((spec.bearing, spec.grid, float(values["pad_amplitude"]),
+                    tuple(float(p) for p in values["pad_phases_deg"])))
+    return tuple(out)

@@ -58,7 +58,7 @@ from ..models.shaft_line import AddedMass, Segment, ShaftLine, StationBearing, U
 from . import common_sections as common
 from .model_spec import ModelSpec
 from .schema import Key, check_section, check_sections, section, tables, under
-from .shaft_line_bearings import BEARING, station_bearings
+from .shaft_line_bearings import BEARING, station_bearings, station_films
 
 POISSON = "(-1, 0.5)"
 ROTOR = {
@@ -222,7 +222,8 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
     return ShaftLine(segments=segments, station_names=names, added_masses=tuple(added),
                      bearings=bearings, unbalances=tuple(unbalances), gyroscopic=rotor["gyroscopic"],
                      gravity=rotor["gravity"], nominal_speed=rotor["nominal_speed"],
-                     shear=rotor["shear_deformation"], output_names=rotor["outputs"] or ())
+                     shear=rotor["shear_deformation"], output_names=rotor["outputs"] or (),
+                     films=station_films(data, base))
 
 
 def _static_loads(segments, names, added, data: dict, gravity: float):

@@ -283,6 +283,9 @@ class ShaftLine:
         g (m/s², 0 = off): the vertical static load m g of every station, for :meth:`static_deflection`.
     nominal_speed : float
         Speed (rad/s) at which :meth:`system` is assembled when no speed is given.
+    films : tuple
+        Per bearing, its nonlinear film (geometry, grid, pad amplitude m, pad phases deg) or None: what a
+        nonlinear-film run-up integrates instead of the bearing's coefficients.
     """
 
     segments: tuple[Segment, ...]
@@ -295,6 +298,7 @@ class ShaftLine:
     nominal_speed: float = 0.0
     shear: bool = False
     output_names: tuple[str, ...] = ()
+    films: tuple = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "segments", tuple(self.segments))
@@ -485,6 +489,11 @@ class ShaftLine:
                 "station_names": [n for n in self.station_names if n],
                 "bearing_stations": [b.station for b in self.bearings],
                 "unbalance_kg_m": [u.magnitude for u in self.unbalances]}
+
+    @property
+    def gyroscopic_matrix(self) -> np.ndarray:
+        """G (n × n): the gyroscopic moments are Ω G q̇ (zero without ``gyroscopic``)."""
+        return self._shaft_matrices[2]
 
     def static_deflection(self, speed: float | None = None) -> np.ndarray:
         """(N, 4) static deflection under gravity, m and rad (y positive up: the load is −m g)."""

@@ -5,4 +5,5 @@ Each module has ``run(out_dir, progress) -> dict`` writing figures, NetCDF resul
 """
 
 REPRODUCTIONS = {"jeffcott": "antiresonance.reproduce.jeffcott", "bearings": "antiresonance.reproduce.bearings",
-                "turbine": "antiresonance.reproduce.turbine", "mechanism": "antiresonance.reproduce.mechanism"}
+                "turbine": "antiresonance.reproduce.turbine", "mechanism": "antiresonance.reproduce.mechanism",
+                "film": "antiresonance.reproduce.film"}

@@ -4,12 +4,13 @@ Solves, with x = [q, q̇],
 
 .. math::
 
-    \ddot q = M^{-1}\Bigl(f_g + \operatorname{Re}[u\,e^{i\varphi}(\Omega^2 - i\dot\Omega)] - K_r q - C_r\dot q
+    \ddot q = M^{-1}\Bigl(f_g + \operatorname{Re}[u\,e^{i\varphi}(\Omega^2 - i\dot\Omega)] - K_r q
+              - (C_r + \Omega G)\dot q
               + \sum_b n_b B_b\,\mathbf F_b(\mathbf e_b, \dot{\mathbf e}_b, \Omega, d_b(t), \dot d_b(t))\Bigr),
 
 :math:`\Omega = \Omega_s + \dot\Omega t`, :math:`\varphi = \Omega_s t + \dot\Omega t^2/2`, with f_g the weight,
-K_r, C_r the rotor's own matrices, and for every bearing b (acting n_b times at the journal dofs B_b) its
-film force, by one of two laws:
+K_r, C_r the rotor's own matrices, G the gyroscopic one, and for every bearing b (acting n_b times at the
+journal dofs B_b) its film force, by one of two laws:
 
 * ``LAW_NONLINEAR``: the tabulated Reynolds film (:mod:`antiresonance.solvers.film_table_kernels`) with the
   movable pads at :math:`d_k(t) = d_0\sin(\Omega_{ex}t + \phi_k)`;
@@ -17,8 +18,9 @@ film force, by one of two laws:
   :math:`\mathbf F = \mathbf F_0(\Omega) - K(\Omega)(\mathbf e - \mathbf e_0(\Omega)) - C(\Omega)\dot{\mathbf e}`
   (coefficients interpolated linearly in Ω): the linear run-up of the same model, for comparison.
 
-What is recorded is the motion about the static equilibrium at the current speed,
-:math:`q - q_0(\Omega)` (interpolated in Ω), so that the envelope is the orbit a probe reads.  Per bearing it
+q may be reduced coordinates (the journal dofs kept physical); what is recorded is the motion of the output
+stations about the static equilibrium at the current speed, :math:`T_o(q - q_0(\Omega))` (q_0 interpolated in
+Ω), so that the envelope is the orbit a probe reads.  Per bearing it
 tracks the thinnest film (fraction of c) and the largest eccentricity ratio |e|/c over the run; a film that
 leaves the table (thinner than its w_min) stops the run with the bearing, time and film in ``info``.
 """
@@ -46,14 +48,17 @@ TRACK_MIN_FILM, TRACK_MIN_TIME, TRACK_MAX_ECC, TRACK_MAX_TIME = range(4)
 class FilmOperands(NamedTuple):
     """What :func:`film_runup_chunk` integrates (SI; see the module docstring).
 
-    ``stiffness``, ``damping`` (n, n) M⁻¹K_r and M⁻¹C_r; ``force_re``/``force_im`` (n,) M⁻¹u; ``gravity`` (n,)
+    ``stiffness``, ``damping``, ``gyroscopic`` (n, n) M⁻¹K_r, M⁻¹C_r and M⁻¹G; ``outputs`` (n_o, n) T_o, the
+    output stations' (y, z) from q; ``force_re``/``force_im`` (n,) M⁻¹u; ``gravity`` (n,)
     M⁻¹f_g; ``inverse_mass`` (n, n); ``bearings`` (nb, 9) rows [c, 6μR⁴/c², d0/c, law, iy, iz, count, first pad,
     end pad]; ``tables``, ``shapes``, ``pads`` the film tables of all bearings (pads of bearing b in rows
     first..end); ``omega_ex`` the pads' frequency; ``speeds`` (ns,) the speeds of the linear law's ``f0`` (nb, ns,
-    2), ``e0`` (nb, ns, 2), ``k`` and ``c`` (nb, ns, 2, 2); ``static_speeds`` (m,) those of ``static`` (m, n), q_0."""
+    2), ``e0`` (nb, ns, 2), ``k`` and ``c`` (nb, ns, 2, 2); ``static_speeds`` (m,) those of ``static`` (m, n_o), T_o q_0."""
 
     stiffness: np.ndarray
     damping: np.ndarray
+    gyroscopic: np.ndarray
+    outputs: np.ndarray
     force_re: np.ndarray
     force_im: np.ndarray
     gravity: np.ndarray
@@ -105,7 +110,7 @@ def _derivative(ops, t, omega_start, accel, x, out, film, work, disp, rate, info
         out[i] = x[n + i]
         s = ops.gravity[i] + ops.force_re[i] * z_re - ops.force_im[i] * z_im
         for j in range(n):
-            s -= ops.stiffness[i, j] * x[j] + ops.damping[i, j] * x[n + j]
+            s -= ops.stiffness[i, j] * x[j] + (ops.damping[i, j] + omega * ops.gyroscopic[i, j]) * x[n + j]
         out[n + i] = s
     theta = ops.omega_ex * t
     ok = True
@@ -165,7 +170,7 @@ def _derivative(ops, t, omega_start, accel, x, out, film, work, disp, rate, info
 @njit(cache=True)
 def film_runup_chunk(ops, omega_start, accel, h, step_begin, step_end, x, rec, info, track):
     """Advance steps [``step_begin``, ``step_end``) of h (s); ``x`` (2n,) [q, q̇] m, m/s in place, ``rec`` a
-    :class:`~antiresonance.solvers.envelope.Recorder` of q − q_0(Ω), ``info`` (4,) and ``track`` (nb, 4) (module
+    :class:`~antiresonance.solvers.envelope.Recorder` of T_o(q − q_0(Ω)), ``info`` (4,) and ``track`` (nb, 4) (module
     docstring).  Returns the next step to take (earlier than ``step_end`` when the run stopped)."""
     n = ops.force_re.shape[0]
     m2 = 2 * n
@@ -174,7 +179,8 @@ def film_runup_chunk(ops, omega_start, accel, h, step_begin, step_end, x, rec, i
     k3 = np.empty(m2)
     k4 = np.empty(m2)
     xs = np.empty(m2)
-    dq = np.empty(n)
+    n_out = ops.outputs.shape[0]
+    dq = np.empty(n_out)
     film = np.empty(2)
     work = np.empty(14)
     most = 1
@@ -209,8 +215,11 @@ def film_runup_chunk(ops, omega_start, accel, h, step_begin, step_end, x, rec, i
         t1 = t0 + h
         i0, w = _bracket(ops.static_speeds, omega_start + accel * t1)
         i1 = min(i0 + 1, ops.static_speeds.shape[0] - 1)
-        for i in range(n):
-            dq[i] = x[i] - ((1 - w) * ops.static[i0, i] + w * ops.static[i1, i])
+        for i in range(n_out):
+            v = -((1 - w) * ops.static[i0, i] + w * ops.static[i1, i])
+            for j in range(n):
+                v += ops.outputs[i, j] * x[j]
+            dq[i] = v
         stage(rec.stations, batch, staged, dq, t1, omega_start * t1 + 0.5 * accel * t1 * t1)
         staged += 1
         if staged == BATCH or step == step_end - 1:

@@ -1,9 +1,11 @@
 r"""The run-up of a rotor on nonlinear fluid films: a :class:`~antiresonance.analysis.transient.stepper.Stepper`
 for the compiled kernel :func:`antiresonance.solvers.film_rk4.film_runup_chunk`.
 
-The rotor is an assembled :class:`~antiresonance.models.system.RotorSystem` whose bearing matrices are left
-out: every bearing slot carries a :class:`FilmBearing` instead (a Reynolds geometry, its film table, the
-static load it carries and its pads' motion), and the rotor's weight ``gravity`` (N per dof) acts on it.
+The rotor is a :class:`FilmRotor`: mass, stiffness, damping and gyroscopic matrices without the bearings, in
+coordinates q whose journal dofs are physical (:func:`jeffcott_rotor`: the Jeffcott rotor's own four;
+:func:`shaft_line_rotor`: a shaft line reduced by Craig-Bampton), its weight and unbalance, and the map T_o from
+q to its output stations.  Every bearing slot carries a :class:`FilmBearing` instead of coefficients (a
+Reynolds geometry's film table, the static load it carries and its pads' motion).
 
 Static equilibrium at each speed of ``speeds``: each film carries its load (Newton on the table's force, from
 the direct solver's equilibrium), the other dofs follow from the rotor's stiffness with the journals held
@@ -30,10 +32,11 @@ from ...bearings.equilibrium import bearing_coefficients
 from ...bearings.film_table import FilmTable
 from ...bearings.reynolds import FilmModel
 from ...errors import InputError, require
-from ...models.system import RotorSystem
+from ...models.system import BearingSlot, Station
 from ...solvers import film_rk4
 from ...solvers.film_table_kernels import PAD_MOVABLE, PAD_PHASE
 from ...solvers.step_rule import StepControl, step_rule
+from ..linear.static import STANDARD_GRAVITY
 from .rk4_stepper import SystemStations, rk4_stability_radius
 from .stepper import RunUp, Steady
 
@@ -110,16 +113,47 @@ class Linearised:
     e0: np.ndarray
     k: np.ndarray
     c: np.ndarray
+    journals: np.ndarray
+
+
+@dataclass(frozen=True, eq=False)
+class FilmRotor:
+    """A rotor without its bearings, in coordinates q (n,) whose bearing slots' dofs are physical journal
+    displacements: ``mass``, ``stiffness``, ``damping``, ``gyroscopic`` (n, n; the damping is C + Ω G),
+    ``unbalance`` (n,) complex kg·m, ``gravity`` (n,) N, ``bearing_slots`` (indices into q), ``outputs`` (n_o, n)
+    T_o giving the output ``stations``' (y, z) (their indices into T_o q), ``parameters`` of the model."""
+
+    mass: np.ndarray
+    stiffness: np.ndarray
+    damping: np.ndarray
+    gyroscopic: np.ndarray
+    unbalance: np.ndarray
+    gravity: np.ndarray
+    bearing_slots: tuple[BearingSlot, ...]
+    outputs: np.ndarray
+    stations: tuple[Station, ...]
+    parameters: dict
+
+    @property
+    def n_dof(self) -> int:
+        return self.mass.shape[0]
+
+    def place_bearings(self, per_slot) -> np.ndarray:
+        """The n×n matrix with slot s's 2×2 matrix ``per_slot[s]`` (× its count) at its dofs."""
+        out = np.zeros((self.n_dof, self.n_dof))
+        for slot, matrix in zip(self.bearing_slots, per_slot, strict=True):
+            index = [slot.iy, slot.iz]
+            out[np.ix_(index, index)] += slot.count * np.asarray(matrix, dtype=float)
+        return out
 
 
 @dataclass(frozen=True, eq=False)
 class FilmRK4(SystemStations):
-    """RK4 on ``system`` (its bearing matrices left out) with the nonlinear ``films`` at its bearing slots
-    (module docstring)."""
+    """RK4 on ``system`` (a :class:`FilmRotor`) with the nonlinear ``films`` at its bearing slots (module
+    docstring)."""
 
-    system: RotorSystem
+    system: FilmRotor
     films: tuple[FilmBearing, ...]
-    gravity: np.ndarray
     law: str = "nonlinear"
     name: str = "rk4-film"
     speed_dependent = True
@@ -155,9 +189,10 @@ class FilmRK4(SystemStations):
         return self._cache[key]
 
     def _linear_system(self, lin: Linearised, index: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(M, C, K) with the films' coefficients at equilibrium speed ``index``."""
+        """(M, C + Ω G, K) with the films' coefficients at equilibrium speed ``index``."""
         s = self.system
-        return (s.mass, s.damping + s.place_bearings(lin.c[:, index]), s.stiffness + s.place_bearings(lin.k[:, index]))
+        return (s.mass, s.damping + lin.speeds[index] * s.gyroscopic + s.place_bearings(lin.c[:, index]),
+                s.stiffness + s.place_bearings(lin.k[:, index]))
 
     def _eigenvalues(self, lin: Linearised, index: int) -> np.ndarray:
         mass, damping, stiffness = self._linear_system(lin, index)
@@ -188,7 +223,7 @@ class FilmRK4(SystemStations):
         for i, speed in enumerate(lin.speeds):
             mass, damping, stiffness = self._linear_system(lin, i)
             dynamic = stiffness - speed ** 2 * mass + 1j * speed * damping
-            x = np.linalg.solve(dynamic, speed ** 2 * s.unbalance)
+            x = s.outputs @ np.linalg.solve(dynamic, speed ** 2 * s.unbalance)
             for k, st in enumerate(s.stations):
                 radius[i, k] = _major_semi_axis(x[st.iy], x[st.iz])
         total = radius.max(axis=1)
@@ -210,7 +245,7 @@ class FilmRK4(SystemStations):
         lin = self.linearised(runup)
         n = self.system.n_dof
         x = np.zeros(2 * n)
-        x[:n] = lin.static[0]  # at rest in the static equilibrium of the first speed
+        x[:n] = _static_displacements(self.system, lin.journals)  # at rest in the equilibrium of the first speed
         if initial_state is not None:
             x = np.array(initial_state, dtype=float)
         state = FilmState(x, _operands(self, lin), runup, h, np.zeros(4), _new_track(len(self.films)))
@@ -266,11 +301,11 @@ def _linearise(stepper: FilmRK4, speeds: np.ndarray) -> Linearised:
             start = e0[b, 0]
             for i, speed in enumerate(static_speeds):
                 start = journals[i, b] = film.equilibrium(float(speed), start)
-    static = np.array([_static_displacements(s, stepper.gravity, journals[i]) for i in range(static_speeds.size)])
-    return Linearised(speeds, static_speeds, static, f0, e0, k, c)
+    static = np.array([s.outputs @ _static_displacements(s, journals[i]) for i in range(static_speeds.size)])
+    return Linearised(speeds, static_speeds, static, f0, e0, k, c, journals[0])
 
 
-def _static_displacements(system: RotorSystem, gravity: np.ndarray, journals: np.ndarray) -> np.ndarray:
+def _static_displacements(system: FilmRotor, journals: np.ndarray) -> np.ndarray:
     """q_0 with the journal dofs at ``journals`` (nb, 2) m and the rest in equilibrium under the rotor's weight
     and stiffness (K_ff q_f = f_f − K_fj q_j)."""
     n = system.n_dof
@@ -280,7 +315,7 @@ def _static_displacements(system: RotorSystem, gravity: np.ndarray, journals: np
     q[fixed] = np.asarray(journals, dtype=float).reshape(-1)
     if free:
         k = system.stiffness
-        q[free] = np.linalg.solve(k[np.ix_(free, free)], gravity[free] - k[np.ix_(free, fixed)] @ q[fixed])
+        q[free] = np.linalg.solve(k[np.ix_(free, free)], system.gravity[free] - k[np.ix_(free, fixed)] @ q[fixed])
     return q
 
 
@@ -309,7 +344,8 @@ def _operands(stepper: FilmRK4, lin: Linearised) -> film_rk4.FilmOperands:
     table = stepper.films[0].table
     return film_rk4.FilmOperands(
         np.ascontiguousarray(inv @ s.stiffness), np.ascontiguousarray(inv @ s.damping),
-        np.ascontiguousarray(force.real), np.ascontiguousarray(force.imag), inv @ stepper.gravity,
+        np.ascontiguousarray(inv @ s.gyroscopic), np.ascontiguousarray(s.outputs, dtype=float),
+        np.ascontiguousarray(force.real), np.ascontiguousarray(force.imag), inv @ s.gravity,
         np.ascontiguousarray(inv), np.array(rows, dtype=float), np.ascontiguousarray(np.array(tables)),
         np.array(shapes, dtype=float), np.concatenate(pads), float(stepper.omega_ex), table.w_min, table.power,
         lin.speeds, lin.static_speeds, lin.static, lin.f0, lin.e0, lin.k, lin.c)
@@ -355,26 +391,108 @@ def film_run_up(stepper: FilmRK4, runup: RunUp, control: StepControl = StepContr
     return replace(result, film=film)
 
 
-def film_stepper(model, excitation, law: str, table: FilmTable) -> FilmRK4:
-    """The :class:`FilmRK4` of ``model`` (a Jeffcott rotor with a ``film`` geometry): its two bearings carry half
-    the weight each, its movable pads move at ``model.pad_amplitude`` and ``excitation.omega_ex``.  ``table``:
-    the film's :class:`FilmTable` (:func:`antiresonance.io.bearing_cache.cached_film_table` of ``model.film``)."""
-    from ...models.jeffcott import JeffcottRotor
+def jeffcott_rotor(model) -> FilmRotor:
+    """The Jeffcott rotor's own 4 dofs (its journal slot counting its two bearings), weight along −y."""
+    system = model.system()
+    n = system.n_dof
+    return FilmRotor(system.mass, system.stiffness, system.damping, np.zeros((n, n)), system.unbalance,
+                     model.weight(), system.bearing_slots, np.eye(n), system.stations, system.parameters)
 
-    if not isinstance(model, JeffcottRotor):
-        raise InputError("runup.film", law, "the nonlinear film run-up is available for jeffcott models (a shaft "
-                                            "line's is not built yet: use film = 'linear')")
-    if model.film is None:
-        raise InputError("bearing.film", None, "runup --film nonlinear needs the bearing's geometry: bearing.film = "
-                                               "'a bearing file'")
+
+CUTOFF_FACTOR = 3.0  # fixed-interface modes kept up to this × the fastest forcing frequency
+MIN_CUTOFF = 2000.0  # rad/s, and at least up to this
+
+
+def shaft_line_rotor(model, fastest: float) -> FilmRotor:
+    r"""A shaft line reduced by Craig-Bampton, its bearing stations' (y, z) the boundary dofs.
+
+    q = [q_B, η]: the journals' displacements q_B (physical) and the amplitudes η of the interior's modes with the
+    journals held, :math:`q_I = \Psi q_B + \Phi\eta`, :math:`\Psi = -K_{II}^{-1}K_{IB}` (constraint modes),
+    Φ the fixed-interface modes below max(``CUTOFF_FACTOR`` × ``fastest``, ``MIN_CUTOFF``) rad/s (static shapes
+    of the weight or unbalance added as Ritz vectors would bring frequencies far above the cutoff, and the RK4
+    step with them: they are left out; the static equilibrium is the reduced model's own).  The rotations at the
+    bearings are interior dofs (the films carry no moment)."""
+    from scipy.linalg import eigh
+
+    system = model.system(0.0)
+    mass, stiffness, gyro = system.mass, system.stiffness, model.gyroscopic_matrix
+    n = mass.shape[0]
+    boundary = [i for slot in system.bearing_slots for i in (slot.iy, slot.iz)]
+    interior = [i for i in range(n) if i not in boundary]
+    weight = np.zeros(n)
+    weight[0::4] = -model.lumped_inertia()[0] * (model.gravity or STANDARD_GRAVITY)
+    k_ii = stiffness[np.ix_(interior, interior)]
+    m_ii = mass[np.ix_(interior, interior)]
+    psi = -np.linalg.solve(k_ii, stiffness[np.ix_(interior, boundary)])
+    cutoff = max(CUTOFF_FACTOR * fastest, MIN_CUTOFF)
+    _, phi = eigh(k_ii, m_ii, subset_by_value=(-np.inf, cutoff ** 2))
+    nb, nm = len(boundary), phi.shape[1]
+    basis = np.zeros((n, nb + nm))
+    basis[boundary, :nb] = np.eye(nb)
+    basis[np.ix_(interior, range(nb))] = psi
+    basis[np.ix_(interior, range(nb, nb + nm))] = phi
+    slots = tuple(BearingSlot(slot.name, 2 * b, 2 * b + 1, slot.count) for b, slot in enumerate(system.bearing_slots))
+    rows = [i for st in system.stations for i in (st.iy, st.iz)]
+    stations = tuple(Station(st.name, 2 * k, 2 * k + 1, st.clearance) for k, st in enumerate(system.stations))
+    parameters = {**system.parameters, "reduction": f"Craig-Bampton: {nb} journal dofs + {nm} interior modes "
+                                                    f"(below {cutoff:.0f} rad/s)"}
+
+    def project(matrix):
+        return basis.T @ matrix @ basis
+
+    return FilmRotor(project(mass), project(stiffness), np.zeros((nb + nm, nb + nm)), project(gyro),
+                     basis.T @ system.unbalance, basis.T @ weight, slots, basis[rows], stations, parameters)
+
+
+def film_stepper(model, excitation, law: str, tables, runup: RunUp | None = None) -> FilmRK4:
+    """The :class:`FilmRK4` of ``model``: a Jeffcott rotor with a ``film`` geometry (its two bearings carry half
+    the weight each), or a shaft line whose bearings all have a film (each carrying its static reaction under
+    gravity, rigid supports: :func:`~antiresonance.analysis.methods.static_equilibrium`), reduced for ``runup``.
+    Movable pads move at their pad amplitude and ``excitation.omega_ex``.  ``tables``: one
+    :class:`FilmTable` per film (:func:`antiresonance.io.bearing_cache.cached_film_table`)."""
+    from ...models.jeffcott import JeffcottRotor
+    from ...models.shaft_line import ShaftLine
+
     if excitation.active:
-        raise InputError("excitation.eps", excitation.eps, "the nonlinear film moves its pads (bearing.pad_amplitude "
-                                                           "at excitation.omega_ex); the sine law (eps) is the linear "
+        raise InputError("excitation.eps", excitation.eps, "the nonlinear film moves its pads (pad_amplitude at "
+                                                           "excitation.omega_ex); the sine law (eps) is the linear "
                                                            "film's: set eps = 0")
-    motion = None
-    if model.pad_amplitude > 0:
-        require(excitation.omega_ex > 0, "excitation.omega_ex", excitation.omega_ex,
-                "must be > 0 rad/s with bearing.pad_amplitude > 0")
-        motion = PadMotion(model.pad_amplitude, excitation.omega_ex, model.pad_phases_deg)
-    film = FilmBearing(table, model.bearing_load(), motion)
-    return FilmRK4(model.system(), (film,), model.weight(), law)
+    tables = tuple(tables) if isinstance(tables, (list, tuple)) else (tables,)
+    if isinstance(model, JeffcottRotor):
+        if model.film is None:
+            raise InputError("bearing.film", None, "runup --film nonlinear needs the bearing's geometry: "
+                                                   "bearing.film = 'a bearing file'")
+        motions = [(model.pad_amplitude, model.pad_phases_deg)]
+        loads = [model.bearing_load()]
+        rotor = jeffcott_rotor(model)
+    elif isinstance(model, ShaftLine):
+        missing = [b.name for b, film in zip(model.bearings, model.films or (None,) * len(model.bearings))
+                   if film is None]
+        if missing:
+            raise InputError("bearing.film", missing, "runup --film nonlinear needs every bearing's geometry: "
+                                                      "film = 'a bearing file' on each [[bearing]]")
+        from ..methods import static_equilibrium
+
+        reactions = static_equilibrium(model, model.gravity or STANDARD_GRAVITY).bearings
+        loads = [np.array(row["load_N"], dtype=float) for row in reactions]
+        motions = [(film[2], film[3]) for film in model.films]
+        top = runup.speed_end if runup is not None else model.nominal_speed
+        rotor = shaft_line_rotor(model, max(top, excitation.omega_ex))
+    else:
+        raise InputError("runup.film", law, "the nonlinear film run-up is for jeffcott and shaft_line models")
+    films = []
+    for table, load, (amplitude, phases) in zip(tables, loads, motions, strict=True):
+        motion = None
+        if amplitude > 0:
+            require(excitation.omega_ex > 0, "excitation.omega_ex", excitation.omega_ex,
+                    "must be > 0 rad/s with a pad_amplitude > 0")
+            motion = PadMotion(amplitude, excitation.omega_ex, phases)
+        films.append(FilmBearing(table, load, motion))
+    return FilmRK4(rotor, tuple(films), law)
+
+
+def film_geometries(model) -> list[tuple]:
+    """(geometry, grid) of each film of ``model`` (what :func:`film_stepper` needs a table of), [] if none."""
+    if getattr(model, "film", None) is not None:
+        return [(model.film, model.film_grid)]
+    return [(film[0], film[1]) for film in getattr(model, "films", ()) if film is not None]
