@@ -40,9 +40,9 @@ def main() -> None:
     spec = load_model(EXAMPLE)
     model = spec.model
     start = time.perf_counter()
-    film_table.build(model.film, model.film_grid)
+    film_table.build(*model.film.geometry())
     build = time.perf_counter() - start
-    table = cached_film_table(model.film, model.film_grid)
+    table = cached_film_table(*model.film.geometry())
     rows = {}
     rows["assembled linear (constant K, C)"] = per_step(lambda: run_up(model.system(), spec.excitation, RUNUP))
     for law in ("linear", "nonlinear"):

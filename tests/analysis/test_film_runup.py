@@ -26,7 +26,7 @@ def spec():
 def table(spec):
     from antiresonance.io.bearing_cache import cached_film_table
 
-    return cached_film_table(spec.model.film, spec.model.film_grid)
+    return cached_film_table(*spec.model.film.geometry())
 
 
 def _peaks(result):
@@ -47,7 +47,7 @@ def test_small_unbalance_nonlinear_equals_linear(spec, table):
         assert b[key] == pytest.approx(a[key], rel=0.01), key
     film = nonlinear.film["bearings"][0]
     assert film["station"] == "journal"
-    assert 0 < film["min_film_thickness_m"] < spec.model.film.clearance
+    assert 0 < film["min_film_thickness_m"] < table.bearing.clearance
     assert 0.5 < film["max_eccentricity_ratio"] < 0.8  # the static journal at 120 rad/s
 
 
@@ -67,11 +67,12 @@ def test_moving_pads_force_the_journal_at_the_pad_frequency(spec, table):
     """Pads moving by 5 % of c at 400 rad/s with no unbalance: the journal orbit is forced (a few µm), finite."""
     from dataclasses import replace
 
-    model = replace(spec.model, unbalance_eccentricity=0.0, pad_amplitude=0.05 * spec.model.film.clearance)
+    c = table.bearing.clearance
+    model = replace(spec.model, unbalance_eccentricity=0.0, film=replace(spec.model.film, pad_amplitude=0.05 * c))
     result = film_run_up(film_stepper(model, Excitation(0.0, 400.0), "nonlinear", table), RunUp(150.0, 200.0, 20.0))
     assert result.verdict == "stable"
     journal = result.curves()["journal_r"]
-    assert 1e-7 < float(np.max(journal)) < model.film.clearance
+    assert 1e-7 < float(np.max(journal)) < c
 
 
 def test_refusals_name_the_field(spec, table):
@@ -79,8 +80,12 @@ def test_refusals_name_the_field(spec, table):
         film_stepper(spec.model, Excitation(0.3, 1000.0), "nonlinear", table)
     with pytest.raises(InputError, match="speed_start"):
         film_run_up(film_stepper(spec.model, spec.excitation, "nonlinear", table), RunUp(0.0, 100.0, 20.0))
+    from dataclasses import replace
+
     shaft = load_model(Path(__file__).parents[2] / "examples" / "turbine.toml")
     with pytest.raises(InputError, match="every bearing.s geometry"):
+        film_stepper(replace(shaft.model, films=()), shaft.excitation, "nonlinear", table)
+    with pytest.raises(InputError, match="one film table per film"):
         film_stepper(shaft.model, shaft.excitation, "nonlinear", table)
     assert math.isfinite(spec.model.bearing_load()[0])
 
@@ -116,6 +121,19 @@ def test_shaft_line_reduction_keeps_the_steady_response(turbine):
     assert np.max(np.abs(reduced - full) / full.max(axis=0)) < 0.025
     np.testing.assert_allclose(reduced.max(axis=0), full.max(axis=0), rtol=0.01)
     assert [f.load[0] for f in stepper.films] == pytest.approx([-26968.3, -26968.3], rel=1e-4)  # static reactions
+
+
+def test_films_are_read_only_when_a_nonlinear_run_asks(tmp_path):
+    """A model file copied without its bearing files loads, and its linear analyses run; the nonlinear run names
+    the missing file."""
+    from antiresonance.analysis.transient.film_stepper import film_geometries
+
+    source = Path(__file__).parents[2] / "examples" / "turbine_paper_bearing.toml"
+    (tmp_path / "turbine.toml").write_text(source.read_text())
+    spec = load_model(tmp_path / "turbine.toml")
+    assert spec.model.system(300.0).n_dof == 244
+    with pytest.raises(InputError, match=r"bearing\[0\]\.film"):
+        film_geometries(spec.model)
 
 
 def test_shaft_line_needs_every_film(turbine):

@@ -238,3 +238,22 @@ def parse_speed_option(text: str) -> np.ndarray:
     except ValueError:
         raise InputError("--speeds", text, "N must be an integer") from None
     return parse_speed_range(to_speed(parts[0], "--speeds"), to_speed(parts[1], "--speeds"), count, "--speeds")
+
+
+def film_source(path, key: str, overrides=(), pad_amplitude: float = 0.0, pad_phases_deg=()):
+    """The :class:`~antiresonance.bearings.film_table.FilmSource` of bearing file ``path`` (with ``overrides``,
+    KEY=VALUE): read on first use, its errors placed under ``key``."""
+    from functools import cache
+    from pathlib import Path
+
+    from ..bearings.film_table import FilmSource
+
+    @cache
+    def read():
+        try:
+            spec = load_bearing_file(path, list(overrides))
+        except InputError as error:
+            raise InputError(key, str(path), f"{error.key} = {error.value!r}: {error.allowed}") from None
+        return spec.bearing, spec.grid
+
+    return FilmSource(read, Path(path).name, float(pad_amplitude), tuple(pad_phases_deg))

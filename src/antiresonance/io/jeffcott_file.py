@@ -103,18 +103,17 @@ def build_jeffcott(data: dict, base: Path, allow_large: bool = False) -> ModelSp
     values = check_sections(data, SECTIONS)
     rotor, bearing = values["rotor"], values["bearing"]
     k = _shaft_stiffness(rotor)
-    film = {}
+    film = None
     if bearing["film"] is not None:
-        from .bearing_file import load_bearing_file
+        from .bearing_file import film_source
 
-        spec = load_bearing_file(base / bearing["film"])
-        film = {"film": spec.bearing, "film_grid": spec.grid}
+        film = under("bearing", film_source, path=base / bearing["film"], key="bearing.film",
+                     pad_amplitude=bearing["pad_amplitude"],
+                     pad_phases_deg=tuple(float(p) for p in bearing["pad_phases_deg"]))
     elif bearing["pad_amplitude"]:
         raise InputError("bearing.pad_amplitude", bearing["pad_amplitude"], "needs bearing.film (a geometry)")
     model = under("rotor", JeffcottRotor, disc_mass=rotor["disc_mass"], journal_mass=rotor["journal_mass"],
                   shaft_stiffness=k, bearing=_bearing(bearing, k),
                   unbalance_eccentricity=rotor["unbalance_eccentricity"],
-                  bearing_clearance=bearing["clearance"], gravity=rotor["gravity"],
-                  pad_amplitude=bearing["pad_amplitude"],
-                  pad_phases_deg=tuple(float(p) for p in bearing["pad_phases_deg"]), **film)
+                  bearing_clearance=bearing["clearance"], gravity=rotor["gravity"], film=film)
     return common.model_spec("jeffcott", model, data)

@@ -211,8 +211,9 @@ def station_bearings(data: dict, base: Path, run: tuple[float, float], allow_lar
 
 
 def station_films(data: dict, base: Path) -> tuple:
-    """Per ``[[bearing]]`` of ``data``: its nonlinear film ``(geometry, grid, pad amplitude m, pad phases deg)``
-    from its ``film`` key, else from a ``geometry`` bearing file, else None."""
+    """Per ``[[bearing]]`` of ``data``: its :class:`~antiresonance.bearings.film_table.FilmSource` from its ``film``
+    key (with ``film_set``), else from a ``geometry`` bearing file, else None; the files are read when a
+    nonlinear-film run asks."""
     out = []
     for k, item in enumerate(data.get("bearing") or []):
         values = check_section(item, BEARING, f"bearing[{k}]")
@@ -222,10 +223,7 @@ def station_films(data: dict, base: Path) -> tuple:
                 raise InputError(f"bearing[{k}].pad_amplitude", values["pad_amplitude"], "needs film (a bearing file)")
             out.append(None)
             continue
-        try:
-            spec = bearing_file.load_bearing_file(base / given, list(values["film_set"] or ()))
-        except InputError as error:
-            raise InputError(f"bearing[{k}].film", given, f"{error.key} = {error.value!r}: {error.allowed}") from None
-        out.append((spec.bearing, spec.grid, float(values["pad_amplitude"]),
-                    tuple(float(p) for p in values["pad_phases_deg"])))
+        out.append(under(f"bearing[{k}]", bearing_file.film_source, path=base / given, key=f"bearing[{k}].film",
+                         overrides=tuple(values["film_set"] or ()), pad_amplitude=values["pad_amplitude"],
+                         pad_phases_deg=tuple(float(p) for p in values["pad_phases_deg"])))
     return tuple(out)

@@ -20,9 +20,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..bearings.geometry import JournalBearing
+from ..bearings.film_table import FilmSource
 from ..bearings.linear import LinearBearing
-from ..bearings.reynolds import Grid
 from ..errors import require
 from .system import BearingSlot, RotorSystem, Station, output_names
 
@@ -56,16 +55,11 @@ class JeffcottRotor:
         δ, disc mass-centre offset, m (the unbalance is m_d δ).
     bearing_clearance : float, optional
         Radial clearance of the bearings, m: a run-up stops when the journal orbit passes it.
-    film : JournalBearing, optional
-        The bearings' Reynolds geometry, for the nonlinear-film run-up (the linear analyses use ``bearing``).
-    film_grid : Grid
-        Its finite-difference grid.
+    film : FilmSource, optional
+        The bearings' Reynolds film and pad motion, for the nonlinear-film run-up (the linear analyses use
+        ``bearing``).
     gravity : float
         g, m/s², acting along −y (vertical); each bearing carries half the rotor's weight (m_d + 2 m_j) g / 2.
-    pad_amplitude : float
-        d0, m: the film's movable pads move as d0 sin(Ω_ex t + phase) in the nonlinear run-up.
-    pad_phases_deg : tuple of float
-        One phase per pad, degrees (default: all 0).
     """
 
     disc_mass: float
@@ -74,17 +68,11 @@ class JeffcottRotor:
     bearing: LinearBearing
     unbalance_eccentricity: float = 0.0
     bearing_clearance: float | None = None
-    film: JournalBearing | None = None
-    film_grid: Grid = Grid()
+    film: FilmSource | None = None
     gravity: float = 9.80665
-    pad_amplitude: float = 0.0
-    pad_phases_deg: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
         require(math.isfinite(self.gravity) and self.gravity >= 0, "gravity", self.gravity, "must be ≥ 0 m/s²")
-        if self.film is not None:
-            require(math.isfinite(self.pad_amplitude) and 0 <= self.pad_amplitude < self.film.clearance,
-                    "pad_amplitude", self.pad_amplitude, f"must be in [0, c = {self.film.clearance:g} m)")
         require(math.isfinite(self.disc_mass) and self.disc_mass > 0, "disc_mass", self.disc_mass,
                 "must be finite and > 0 kg")
         require(math.isfinite(self.journal_mass) and self.journal_mass > 0, "journal_mass", self.journal_mass,

@@ -92,8 +92,8 @@ def variant(name: str, progress) -> dict:
         with progress(f"variant {name}: pad amplitude for ε_yy = {target}"):
             found = [amplitude_for(film, load, OMEGA0, omega_ex, target) for film, load in zip(films, loads)]
         amplitudes = [a for a, _ in found]
-        moving = replace(line, films=tuple((f[0], f[1], a * f[0].clearance, f[3])
-                                           for f, a in zip(line.films, amplitudes)))
+        moving = replace(line, films=tuple(replace(f, pad_amplitude=a * geometry.clearance)
+                                           for f, a, (geometry, _) in zip(line.films, amplitudes, geometries)))
         stepper = replace(base, films=film_stepper(moving, Excitation(0.0, omega_ex), "nonlinear", tables,
                                                    runup).films)
         with progress(f"variant {name}, ε_yy = {target}: sine law, linear pad motion, nonlinear moving pads"):

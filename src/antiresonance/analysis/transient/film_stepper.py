@@ -445,7 +445,7 @@ def shaft_line_rotor(model, fastest: float) -> FilmRotor:
 
 
 def film_stepper(model, excitation, law: str, tables, runup: RunUp | None = None) -> FilmRK4:
-    """The :class:`FilmRK4` of ``model``: a Jeffcott rotor with a ``film`` geometry (its two bearings carry half
+    """The :class:`FilmRK4` of ``model``: a Jeffcott rotor with a ``film`` (its two bearings carry half
     the weight each), or a shaft line whose bearings all have a film (each carrying its static reaction under
     gravity, rigid supports: :func:`~antiresonance.analysis.methods.static_equilibrium`), reduced for ``runup``.
     Movable pads move at their pad amplitude and ``excitation.omega_ex``.  ``tables``: one
@@ -462,7 +462,7 @@ def film_stepper(model, excitation, law: str, tables, runup: RunUp | None = None
         if model.film is None:
             raise InputError("bearing.film", None, "runup --film nonlinear needs the bearing's geometry: "
                                                    "bearing.film = 'a bearing file'")
-        motions = [(model.pad_amplitude, model.pad_phases_deg)]
+        motions = [(model.film.pad_amplitude, model.film.pad_phases_deg)]
         loads = [model.bearing_load()]
         rotor = jeffcott_rotor(model)
     elif isinstance(model, ShaftLine):
@@ -475,11 +475,12 @@ def film_stepper(model, excitation, law: str, tables, runup: RunUp | None = None
 
         reactions = static_equilibrium(model, model.gravity or STANDARD_GRAVITY).bearings
         loads = [np.array(row["load_N"], dtype=float) for row in reactions]
-        motions = [(film[2], film[3]) for film in model.films]
+        motions = [(film.pad_amplitude, film.pad_phases_deg) for film in model.films]
         top = runup.speed_end if runup is not None else model.nominal_speed
         rotor = shaft_line_rotor(model, max(top, excitation.omega_ex))
     else:
         raise InputError("runup.film", law, "the nonlinear film run-up is for jeffcott and shaft_line models")
+    require(len(tables) == len(loads), "tables", len(tables), f"needs one film table per film ({len(loads)})")
     films = []
     for table, load, (amplitude, phases) in zip(tables, loads, motions, strict=True):
         motion = None
@@ -494,5 +495,5 @@ def film_stepper(model, excitation, law: str, tables, runup: RunUp | None = None
 def film_geometries(model) -> list[tuple]:
     """(geometry, grid) of each film of ``model`` (what :func:`film_stepper` needs a table of), [] if none."""
     if getattr(model, "film", None) is not None:
-        return [(model.film, model.film_grid)]
-    return [(film[0], film[1]) for film in getattr(model, "films", ()) if film is not None]
+        return [model.film.geometry()]
+    return [film.geometry() for film in getattr(model, "films", ()) if film is not None]
