@@ -33,7 +33,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -48,11 +48,13 @@ from .reynolds import FilmModel, Grid
 class FilmSource:
     """A bearing's nonlinear film as a model holds it: ``read()`` → (geometry, grid), called only when a
     nonlinear-film run asks (a model file's bearing file is read then, not when the model is loaded), ``name``
-    for messages (the file), and its movable pads' motion: ``pad_amplitude`` d0 (m) and one phase per pad
-    (``pad_phases_deg``), d0 sin(Ω_ex t + phase)."""
+    the file (and ``overrides``, KEY=VALUE) it reads, and its movable pads' motion: ``pad_amplitude`` d0 (m)
+    and one phase per pad (``pad_phases_deg``), d0 sin(Ω_ex t + phase).  The canonical form of a model
+    (:mod:`antiresonance.models.canonical`) holds the file's name and overrides, not the reader."""
 
-    read: Callable[[], tuple[JournalBearing, Grid]]
+    read: Callable[[], tuple[JournalBearing, Grid]] = field(metadata={"canonical": False})
     name: str = ""
+    overrides: tuple[str, ...] = ()
     pad_amplitude: float = 0.0
     pad_phases_deg: tuple[float, ...] = ()
 

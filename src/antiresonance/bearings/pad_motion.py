@@ -87,8 +87,9 @@ class PadMotionResult:
 
 
 def pad_motion(film: FilmModel, speed: float, load, amplitude: float, omega_ex: float, phases: int = 32,
-               static: BearingCoefficients | None = None) -> PadMotionResult:
-    """K(τ), C(τ) and ΔF(τ) for d(t) = d0 sin(Ω_ex t) of the bearing's movable pads (d0 = amplitude · c)."""
+               static: BearingCoefficients | None = None, pad_phases=None) -> PadMotionResult:
+    """K(τ), C(τ) and ΔF(τ) for d_k(t) = d0 sin(Ω_ex t + φ_k) of the bearing's movable pads (d0 = amplitude · c;
+    ``pad_phases`` φ_k in rad, one per pad, default all 0: the pads move together)."""
     bearing = film.bearing
     movable = np.array([pad.movable for pad in bearing.pads], dtype=float)
     if not movable.any():
@@ -101,13 +102,15 @@ def pad_motion(film: FilmModel, speed: float, load, amplitude: float, omega_ex: 
     c = bearing.clearance
     base = film.base_displacements
     phase = np.linspace(0.0, 2 * math.pi, phases, endpoint=False)
+    lead = np.zeros(movable.size) if pad_phases is None else np.asarray(pad_phases, dtype=float)
+    require(lead.shape == movable.shape, "pad_phases", list(lead), f"needs one phase per pad ({movable.size})")
     stiffness = np.zeros((phases, 2, 2))
     damping = np.zeros((phases, 2, 2))
     force = np.zeros((phases, 2))
     static_force = -static.load
     for k, tau in enumerate(phase):
-        d = base + movable * amplitude * c * math.sin(tau)
-        rate = movable * amplitude * c * omega_ex * math.cos(tau)
+        d = base + movable * amplitude * c * np.sin(tau + lead)
+        rate = movable * amplitude * c * omega_ex * np.cos(tau + lead)
         f, stiffness[k], damping[k] = film_coefficients(film, speed, static.position, displacement=d, rate=rate)
         force[k] = f - static_force
     return PadMotionResult(amplitude, omega_ex, phase, stiffness, damping, force, static)

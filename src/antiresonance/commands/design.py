@@ -4,6 +4,7 @@ inside the actuator's limits, verified by a run-up and by its Floquet exponents.
 from __future__ import annotations
 
 from .common import add_model_arguments, number
+from .design_pads import add_pad_arguments
 from .options import add_point_options
 
 
@@ -38,8 +39,8 @@ def register(subparsers) -> None:
     add_point_options(parser)
     parser.add_argument("--omega-ex-range", required=True, metavar="A:B",
                         help="allowed Ω_ex, rad/s (units allowed: '1000:3500')")
-    parser.add_argument("--eps-max", required=True, type=number(0.0, 1.0, low_open=True), metavar="E",
-                        help="largest allowed ε_K, in (0, 1)")
+    parser.add_argument("--eps-max", type=number(0.0, 1.0, low_open=True), metavar="E",
+                        help="largest allowed ε_K, in (0, 1) (required with --actuation eps)")
     parser.add_argument("--operating-max", metavar="SPEED",
                         help="top of the operating range for the run-up check (default: the run-up end)")
     parser.add_argument("--grid", default="60x8", metavar="NxM", help="Ω_ex × ε grid of the search (default 60x8)")
@@ -57,6 +58,7 @@ def register(subparsers) -> None:
     parser.add_argument("--allow-operating-increase", action="store_true",
                         help="accept a point whose operating-range maximum exceeds the unmodulated one")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    add_pad_arguments(parser)
     parser.add_argument("--figure", metavar="FILE.png", help="write the damping curve and stability chart")
     parser.add_argument("--stability-map", metavar="FILE.png",
                         help="also write the Floquet stability over (speed, Ω_ex) at the chosen ε, with the "
@@ -92,6 +94,12 @@ def run(args) -> int:
     low, high = (speed(p, "--omega-ex-range") for p in parts)
     if not 0 < low < high:
         raise InputError("--omega-ex-range", args.omega_ex_range, "need 0 < A < B (rad/s)")
+    if args.actuation == "pads":
+        from . import design_pads
+
+        return design_pads.run(args, spec, low, high)
+    if args.eps_max is None:
+        raise InputError("--eps-max", None, "required with --actuation eps: the largest allowed ε_K, in (0, 1)")
     try:
         n_omega, n_eps = (int(v) for v in args.grid.lower().split("x"))
     except ValueError:

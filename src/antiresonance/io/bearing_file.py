@@ -40,6 +40,7 @@ from __future__ import annotations
 import math
 import warnings
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import Callable
 
 import numpy as np
@@ -240,20 +241,34 @@ def parse_speed_option(text: str) -> np.ndarray:
     return parse_speed_range(to_speed(parts[0], "--speeds"), to_speed(parts[1], "--speeds"), count, "--speeds")
 
 
+@dataclass(frozen=True)
+class BearingFileReader:
+    """Reads the (geometry, grid) of bearing file ``path`` with ``overrides`` when called (once per process), its
+    errors placed under ``key``: a model's :class:`~antiresonance.bearings.film_table.FilmSource` reader that
+    pickles to a Dask worker."""
+
+    path: str
+    overrides: tuple[str, ...] = ()
+    key: str = "film"
+
+    def __call__(self):
+        return _read_film(self.path, self.overrides, self.key)
+
+
+@lru_cache(maxsize=32)
+def _read_film(path: str, overrides: tuple[str, ...], key: str):
+    try:
+        spec = load_bearing_file(path, list(overrides))
+    except InputError as error:
+        raise InputError(key, path, f"{error.key} = {error.value!r}: {error.allowed}") from None
+    return spec.bearing, spec.grid
+
+
 def film_source(path, key: str, overrides=(), pad_amplitude: float = 0.0, pad_phases_deg=()):
     """The :class:`~antiresonance.bearings.film_table.FilmSource` of bearing file ``path`` (with ``overrides``,
-    KEY=VALUE): read on first use, its errors placed under ``key``."""
-    from functools import cache
-    from pathlib import Path
-
+    KEY=VALUE), read on first use (:class:`BearingFileReader`)."""
     from ..bearings.film_table import FilmSource
 
-    @cache
-    def read():
-        try:
-            spec = load_bearing_file(path, list(overrides))
-        except InputError as error:
-            raise InputError(key, str(path), f"{error.key} = {error.value!r}: {error.allowed}") from None
-        return spec.bearing, spec.grid
-
-    return FilmSource(read, Path(path).name, float(pad_amplitude), tuple(pad_phases_deg))
+    overrides = tuple(overrides)
+    return FilmSource(BearingFileReader(str(path), overrides, key), str(path), overrides, float(pad_amplitude),
+                      tuple(pad_phases_deg))

@@ -8,7 +8,9 @@ and names only:
 ======================  =================================================================================
 a frozen dataclass      ``{field: form}`` over its ``init`` fields, *leaving out fields that hold their
                         default*: a field added later whose default keeps the old behaviour leaves the
-                        form of every older model unchanged; class and module names are not part of it
+                        form of every older model unchanged; class and module names are not part of it;
+                        a field whose metadata has ``canonical=False`` (how to read a datum, e.g. a
+                        file reader, not the datum) is left out
 a mapping               ``{str(key): form}`` (written with sorted keys)
 list, tuple, ndarray    a list of forms (an array by rows: its shape is the nesting)
 a real number           a float rounded to :data:`SIGNIFICANT` significant digits, written by Python's
@@ -49,7 +51,7 @@ def canonical(value):
         return canonical(value.tolist())
     if dataclasses.is_dataclass(value) and not isinstance(value, type):
         return {f.name: canonical(getattr(value, f.name)) for f in dataclasses.fields(value)
-                if f.init and not _holds_default(value, f)}
+                if f.init and f.metadata.get("canonical", True) and not _holds_default(value, f)}
     if isinstance(value, Mapping):
         return {str(key): canonical(item) for key, item in value.items()}
     if isinstance(value, (list, tuple)):

@@ -31,14 +31,13 @@ from pathlib import Path
 import numpy as np
 
 from ..analysis.linear.peaks import peak_in
-from ..analysis.methods import static_equilibrium
-from ..analysis.transient.film_stepper import film_geometries, film_run_up, film_stepper
+from ..analysis.transient.film_stepper import film_run_up, film_stepper
 from ..analysis.transient.stepper import RunUp
 from ..analysis.transient.ttmm import ttmm_run_up
 from ..bearings.excitation import Excitation
 from ..bearings.periodic import PeriodicCoefficients
 from ..bearings.reynolds import FilmModel
-from ..io.bearing_cache import cached_film_table, cached_table
+from ..io.film_models import film_setup
 from ..io.model_file import load_model
 from ..io.results import write_figure, write_json, write_text
 from .turbine_pad_motion import HARMONICS, amplitude_for
@@ -49,7 +48,6 @@ WINDOW = (0.6, 2.3)  # × Ω0: the run-ups' speed range, the 1st critical and it
 BAND = 0.15  # the 1st-critical peak is looked for within ±BAND Ω0
 SIDEBAND_FROM = 1.5  # × Ω0: the largest orbit above this speed (the sidebands Ω_ex − Ω = ω_k lie there)
 PAPER = {0.4: -11.0, 0.8: -50.0}  # % change of the 1st-critical peak, paper section 4
-TABLE_SPEEDS = 17
 LAWS = ("sine law", "linear pad motion", "nonlinear moving pads")
 
 
@@ -73,13 +71,8 @@ def variant(name: str, progress) -> dict:
     spec = load_model(Path(str(resources.files("antiresonance.data") / FILES[name])))
     line, omega_ex = spec.model, spec.excitation.omega_ex
     runup = RunUp(WINDOW[0] * OMEGA0, WINDOW[1] * OMEGA0, spec.runup.acceleration)
-    geometries = film_geometries(line)
-    tables = [cached_film_table(geometry, grid) for geometry, grid in geometries]
-    loads = [np.array(row["load_N"], dtype=float) for row in static_equilibrium(line, line.gravity or 9.80665).bearings]
-    speeds = np.linspace(runup.speed_start, runup.speed_end, TABLE_SPEEDS)
-    linear_line = replace(line, bearings=tuple(
-        replace(b, bearing=cached_table(geometry, load, grid, speeds, "hold")[0])
-        for b, (geometry, grid), load in zip(line.bearings, geometries, loads)))
+    setup = film_setup(line, runup.speed_start, runup.speed_end)
+    geometries, tables, loads, linear_line = setup.geometries, setup.tables, setup.loads, setup.linear_line
     criticals = [(FIRST, OMEGA0)]
     base = film_stepper(line, Excitation(0.0, omega_ex), "nonlinear", tables, runup)
     with progress(f"variant {name}: unmodulated run-ups (TTMM, nonlinear film)"):

@@ -447,7 +447,7 @@ def shaft_line_rotor(model, fastest: float) -> FilmRotor:
 def film_stepper(model, excitation, law: str, tables, runup: RunUp | None = None) -> FilmRK4:
     """The :class:`FilmRK4` of ``model``: a Jeffcott rotor with a ``film`` (its two bearings carry half
     the weight each), or a shaft line whose bearings all have a film (each carrying its static reaction under
-    gravity, rigid supports: :func:`~antiresonance.analysis.methods.static_equilibrium`), reduced for ``runup``.
+    gravity, rigid supports: :func:`~antiresonance.analysis.linear.static.static_reactions`), reduced for ``runup``.
     Movable pads move at their pad amplitude and ``excitation.omega_ex``.  ``tables``: one
     :class:`FilmTable` per film (:func:`antiresonance.io.bearing_cache.cached_film_table`)."""
     from ...models.jeffcott import JeffcottRotor
@@ -471,9 +471,12 @@ def film_stepper(model, excitation, law: str, tables, runup: RunUp | None = None
         if missing:
             raise InputError("bearing.film", missing, "runup --film nonlinear needs every bearing's geometry: "
                                                       "film = 'a bearing file' on each [[bearing]]")
-        from ..methods import static_equilibrium
+        from ...models.shaft_line import DOF_PER_STATION
+        from ..linear.static import static_reactions
 
-        reactions = static_equilibrium(model, model.gravity or STANDARD_GRAVITY).bearings
+        vertical = np.zeros(model.n_dof)
+        vertical[0::DOF_PER_STATION] = 1.0  # the rigid translation in +y of every station
+        reactions = static_reactions(model.system(0.0), vertical, model.gravity or STANDARD_GRAVITY).bearings
         loads = [np.array(row["load_N"], dtype=float) for row in reactions]
         motions = [(film.pad_amplitude, film.pad_phases_deg) for film in model.films]
         top = runup.speed_end if runup is not None else model.nominal_speed
