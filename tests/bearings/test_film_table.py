@@ -44,14 +44,14 @@ def test_force_scales_with_the_right_hand_side():
 
 def test_three_arc_table_against_direct_solves(three_arc):
     """200 random states (|e| ≤ 0.95 c, |ė| ≤ 0.5 cω, pads ±0.1 c at rates ±0.1 cω), error measured in units of
-    max(1 % W, 2 % |F|).  Measured on five geometries (400 states each): 98-100 % of states within 1 unit, the
-    worst 1.4-2.3 units, all near contact (ε > 0.8) where the active film changes shape; median relative error
-    2-8e-4.  The bound here is that measured one, not the issue's (every state within 1 unit): not met yet."""
+    max(1 % W, 2 % |F|).  Measured at the default resolution (32 × 96 × 128) on four geometries, 400 states each
+    (seed 7): 399-400 within 1 unit, the worst 0.76-1.09 units; with another seed one 2-arc state at 2.9 units
+    (ε 0.90).  The worst states all lie near contact (ε > 0.85), where the active film changes shape.  Here:
+    every state within 1 unit, median relative error < 3e-4."""
     report = film_table.accuracy(three_arc, 26000.0, 700.0, count=200, seed=3)
     assert report["states"] == 200
-    assert report["passed"] >= 196
-    assert report["worst"]["measure"] < 3.0
-    assert report["median_relative_error"] < 1e-3
+    assert report["passed"] == 200
+    assert report["median_relative_error"] < 3e-4
 
 
 def test_plain_bearing_uses_its_symmetry():
@@ -59,8 +59,7 @@ def test_plain_bearing_uses_its_symmetry():
     table = film_table.build(bearing, GRID)
     assert table.values.shape[2] == 1  # one φ column
     report = film_table.accuracy(table, 5000.0, 1000.0, count=200, seed=4)
-    assert report["passed"] >= 198
-    assert report["worst"]["measure"] < 2.0
+    assert report["passed"] == 200
 
 
 def test_equilibrium_force_matches_direct_solve(three_arc):

@@ -80,8 +80,8 @@ class Resolution:
     ``n_alpha`` over the direction of the right-hand side."""
 
     n_t: int = 32
-    n_phi: int = 48
-    n_alpha: int = 64
+    n_phi: int = 96
+    n_alpha: int = 128
 
     def __post_init__(self) -> None:
         require(isinstance(self.n_t, int) and self.n_t >= 6, "n_t", self.n_t, "must be an integer ≥ 6")

@@ -41,8 +41,9 @@ def run(args) -> int:
     if law == "nonlinear":
         from ..analysis.transient.film_stepper import film_geometries, film_run_up, film_stepper
         from ..io.bearing_cache import cached_film_table
+        from .common import stderr
 
-        tables = [cached_film_table(geometry, grid) for geometry, grid in film_geometries(spec.model)]
+        tables = [cached_film_table(geometry, grid, stderr) for geometry, grid in film_geometries(spec.model)]
         stepper = film_stepper(spec.model, spec.excitation, law, tables, spec.runup)
 
         def run_up(control, **options):

@@ -73,9 +73,10 @@ def cached_table(geometry: JournalBearing, load, grid: Grid, speeds, extrapolate
 FILM_SOURCES = ("film_table.py", "film_table_kernels.py")
 
 
-def cached_film_table(geometry: JournalBearing, grid: Grid):
+def cached_film_table(geometry: JournalBearing, grid: Grid, announce=None):
     """The :class:`~antiresonance.bearings.film_table.FilmTable` of ``geometry`` on ``grid``, built once and kept
-    as ``film-<key>.npz`` beside the speed tables (same key rule, the table's own modules included)."""
+    as ``film-<key>.npz`` beside the speed tables (same key rule, the table's own modules included);
+    ``announce`` (a callable) is told before a table is built (tens of seconds)."""
     import numpy as np
 
     from ..bearings import film_table
@@ -89,6 +90,8 @@ def cached_film_table(geometry: JournalBearing, grid: Grid):
         with np.load(path) as stored:
             return film_table.FilmTable(geometry, grid, film_table.Resolution(*map(int, stored["resolution"])),
                                         stored["shapes"], stored["pads"], stored["values"], stored["sweeps"])
+    if announce is not None:
+        announce(f"building the film table of {geometry.name or geometry.kind} (once: cached in {cache_dir()})")
     table = film_table.build(geometry, grid)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)

@@ -50,6 +50,15 @@ class BearingSlot:
     count: float = 1.0
 
 
+def place_bearings(n_dof: int, slots, per_slot) -> np.ndarray:
+    """The n×n matrix with slot s's 2×2 matrix ``per_slot[s]`` (× its count) at its DOFs (y, z)."""
+    out = np.zeros((n_dof, n_dof))
+    for slot, matrix in zip(slots, per_slot, strict=True):
+        index = [slot.iy, slot.iz]
+        out[np.ix_(index, index)] += slot.count * np.asarray(matrix, dtype=float)
+    return out
+
+
 @dataclass(frozen=True, eq=False)
 class RotorSystem:
     """Matrices of the linear rotor-bearing system (SI units); see the module docstring.
@@ -86,11 +95,7 @@ class RotorSystem:
 
     def place_bearings(self, per_slot) -> np.ndarray:
         """The n×n matrix with slot s's 2×2 matrix ``per_slot[s]`` (× its count) at its DOFs."""
-        out = np.zeros((self.n_dof, self.n_dof))
-        for slot, matrix in zip(self.bearing_slots, per_slot, strict=True):
-            index = [slot.iy, slot.iz]
-            out[np.ix_(index, index)] += slot.count * np.asarray(matrix, dtype=float)
-        return out
+        return place_bearings(self.n_dof, self.bearing_slots, per_slot)
 
     def matrices(self, a_k: float = 1.0, a_c: float = 1.0) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """(M, C, K) with the bearing matrices scaled by a_C and a_K."""

@@ -32,7 +32,7 @@ from ...bearings.equilibrium import bearing_coefficients
 from ...bearings.film_table import FilmTable
 from ...bearings.reynolds import FilmModel
 from ...errors import InputError, require
-from ...models.system import BearingSlot, Station
+from ...models.system import BearingSlot, Station, place_bearings
 from ...solvers import film_rk4
 from ...solvers.film_table_kernels import PAD_MOVABLE, PAD_PHASE
 from ...solvers.step_rule import StepControl, step_rule
@@ -140,11 +140,7 @@ class FilmRotor:
 
     def place_bearings(self, per_slot) -> np.ndarray:
         """The n×n matrix with slot s's 2×2 matrix ``per_slot[s]`` (× its count) at its dofs."""
-        out = np.zeros((self.n_dof, self.n_dof))
-        for slot, matrix in zip(self.bearing_slots, per_slot, strict=True):
-            index = [slot.iy, slot.iz]
-            out[np.ix_(index, index)] += slot.count * np.asarray(matrix, dtype=float)
-        return out
+        return place_bearings(self.n_dof, self.bearing_slots, per_slot)
 
 
 @dataclass(frozen=True, eq=False)
