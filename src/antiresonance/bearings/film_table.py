@@ -95,8 +95,8 @@ class Resolution:
 class FilmTable:
     """Tabulated film of ``bearing`` on ``grid`` (module docstring).
 
-    ``shapes`` (n_shapes, 8) the canonical pad shapes, ``pads`` (n_pads, 5) each pad's shape, centre line θ_p,
-    static displacement d/c, movable flag and phase (rad), ``values`` (n_shapes, n_t, n_phi, n_alpha, 2) the
+    ``shapes`` (n_shapes, 10) the canonical pad shapes, ``pads`` (n_pads, 7) each pad's shape, centre line θ_p,
+    static displacement d/c, movable flag, phase (rad), cos θ_p and sin θ_p, ``values`` (n_shapes, n_t, n_phi, n_alpha, 2) the
     tabulated w^p G, ``sweeps`` the projected-SOR sweeps per table line (negative: not converged)."""
 
     bearing: JournalBearing
@@ -161,7 +161,7 @@ def _pad_shapes(bearing: JournalBearing, grid: Grid) -> tuple[list[tuple], np.nd
     if bearing.periodic:
         dtheta = 2 * math.pi / grid.n_theta
         shape = (0.0, dtheta, float(grid.n_theta), 1.0, 0.0, _sinc(dtheta), 1.0, 2 * math.pi, 0.0, 2 * math.pi)
-        return [shape], np.array([[0, 0.0, 0.0, 0.0, 0.0]])
+        return [shape], np.array([[0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0]])
     shapes: list[tuple] = []
     rows = []
     for pad in bearing.pads:
@@ -175,7 +175,8 @@ def _pad_shapes(bearing: JournalBearing, grid: Grid) -> tuple[list[tuple], np.nd
                  sector)
         if shape not in shapes:
             shapes.append(shape)
-        rows.append([shapes.index(shape), pad.centre_line, pad.displacement / c, float(pad.movable), 0.0])
+        rows.append([shapes.index(shape), pad.centre_line, pad.displacement / c, float(pad.movable), 0.0,
+                     math.cos(pad.centre_line), math.sin(pad.centre_line)])
     return shapes, np.array(rows, dtype=float)
 
 

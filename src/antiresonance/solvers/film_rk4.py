@@ -97,7 +97,7 @@ def _bracket(speeds, omega):
     return lo, (omega - speeds[lo]) / (speeds[lo + 1] - speeds[lo])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _derivative(ops, t, omega_start, accel, x, out, film, work, disp, rate, info, track):
     """out = ẋ at time t; returns False when a film left its table (``info`` then says where)."""
     n = ops.force_re.shape[0]
@@ -115,11 +115,10 @@ def _derivative(ops, t, omega_start, accel, x, out, film, work, disp, rate, info
     theta = ops.omega_ex * t
     ok = True
     for b in range(ops.bearings.shape[0]):
-        row = ops.bearings[b]
-        c = row[B_CLEARANCE]
-        iy, iz = int(row[B_IY]), int(row[B_IZ])
+        c = ops.bearings[b, B_CLEARANCE]
+        iy, iz = int(ops.bearings[b, B_IY]), int(ops.bearings[b, B_IZ])
         ey, ez, vy, vz = x[iy], x[iz], x[n + iy], x[n + iz]
-        if int(row[B_LAW]) == LAW_LINEAR:
+        if int(ops.bearings[b, B_LAW]) == LAW_LINEAR:
             i0, w = _bracket(ops.speeds, omega)
             i1 = min(i0 + 1, ops.speeds.shape[0] - 1)
             dy = ey - ((1 - w) * ops.e0[b, i0, 0] + w * ops.e0[b, i1, 0])
@@ -132,20 +131,18 @@ def _derivative(ops, t, omega_start, accel, x, out, film, work, disp, rate, info
                 film[r] = ((1 - w) * ops.f0[b, i0, r] + w * ops.f0[b, i1, r]
                            - kr0 * dy - kr1 * dz - cr0 * vy - cr1 * vz)
         else:
-            first, end = int(row[B_PAD0]), int(row[B_PAD1])
-            amplitude = row[B_AMPLITUDE]
+            first, end = int(ops.bearings[b, B_PAD0]), int(ops.bearings[b, B_PAD1])
+            amplitude = ops.bearings[b, B_AMPLITUDE]
             for k in range(end - first):
-                pad = ops.pads[first + k]
-                if pad[3] > 0 and amplitude > 0:
-                    arg = theta + pad[4]
+                if ops.pads[first + k, 3] > 0 and amplitude > 0:
+                    arg = theta + ops.pads[first + k, 4]
                     disp[k] = amplitude * math.sin(arg)
                     rate[k] = amplitude * ops.omega_ex * math.cos(arg)
                 else:
                     disp[k] = 0.0
                     rate[k] = 0.0
-            status, thinnest, _ = bearing_force(ops.tables, ops.shapes, ops.pads[first:end], ops.w_min, ops.power,
-                                                omega, ey / c, ez / c, vy / c, vz / c, disp[:end - first],
-                                                rate[:end - first], film, work)
+            status, thinnest, _ = bearing_force(ops.tables, ops.shapes, ops.pads, ops.w_min, ops.power, omega,
+                                                ey / c, ez / c, vy / c, vz / c, disp, rate, film, work, first, end)
             if thinnest < track[b, TRACK_MIN_FILM]:
                 track[b, TRACK_MIN_FILM] = thinnest
                 track[b, TRACK_MIN_TIME] = t
@@ -155,13 +152,13 @@ def _derivative(ops, t, omega_start, accel, x, out, film, work, disp, rate, info
                 info[INFO_TIME] = t
                 info[INFO_FILM] = thinnest
                 ok = False
-            film[0] *= row[B_UNIT]
-            film[1] *= row[B_UNIT]
+            film[0] *= ops.bearings[b, B_UNIT]
+            film[1] *= ops.bearings[b, B_UNIT]
         eccentricity = math.sqrt(ey * ey + ez * ez) / c
         if eccentricity > track[b, TRACK_MAX_ECC]:
             track[b, TRACK_MAX_ECC] = eccentricity
             track[b, TRACK_MAX_TIME] = t
-        count = row[B_COUNT]
+        count = ops.bearings[b, B_COUNT]
         for i in range(n):
             out[n + i] += count * (ops.inverse_mass[i, iy] * film[0] + ops.inverse_mass[i, iz] * film[1])
     return ok

@@ -37,8 +37,8 @@ STATUS_OUTSIDE = 3  # the full-circle film of a pad's lobe is below the table's 
  SHAPE_ALPHA0, SHAPE_SECTOR) = range(10)
 SHAPE_COLUMNS = 10
 # columns of the per-pad rows of a bearing
-PAD_SHAPE, PAD_CENTRE, PAD_STATIC, PAD_MOVABLE, PAD_PHASE = range(5)
-PAD_COLUMNS = 5
+PAD_SHAPE, PAD_CENTRE, PAD_STATIC, PAD_MOVABLE, PAD_PHASE, PAD_COS, PAD_SIN = range(7)
+PAD_COLUMNS = 7  # PAD_COS, PAD_SIN: cos θ_p, sin θ_p
 
 
 @nb.njit(parallel=True, cache=True)
@@ -92,32 +92,35 @@ def _direction(shape, k, n_alpha):
 
 
 @nb.njit(cache=True, inline="always")
-def _lagrange(xi, weights):
-    """Cubic Lagrange weights of nodes 0..3 at position ξ (in node spacings from node 0)."""
+def _wrap(index, n):
+    """``index`` mod ``n`` for −n ≤ index < 2n, without a division."""
+    if index < 0:
+        return index + n
+    if index >= n:
+        return index - n
+    return index
+
+
+@nb.njit(cache=True, inline="always")
+def _lagrange(xi):
+    """Cubic Lagrange weights of nodes 0..3 at position ξ (in node spacings from node 0), a 4-tuple."""
     a, b, c, d = xi, xi - 1.0, xi - 2.0, xi - 3.0
-    weights[0] = -b * c * d / 6.0
-    weights[1] = a * c * d / 2.0
-    weights[2] = -a * b * d / 2.0
-    weights[3] = a * b * c / 6.0
+    return -b * c * d / 6.0, a * c * d / 2.0, -a * b * d / 2.0, a * b * c / 6.0
 
 
 @nb.njit(cache=True)
-def pad_table_force(values, shape, w_min, power, x, y, big_x, big_y, out, work):
-    """Add the canonical-frame force ρ G(x, y, α) of one pad (dimensionless position, right-hand side (X, Y)
-    in any consistent unit) to ``out``; returns (status, w) with w the lobe's full-circle film.
-
-    ``work`` is a (12,) scratch array."""
-    n_t, n_phi, n_alpha = values.shape[0], values.shape[1], values.shape[2]
-    cp, delta = shape[SHAPE_CP], shape[SHAPE_DELTA]
-    u = x + delta
-    rho_l = math.sqrt(u * u + y * y)
+def pad_table_force(tables, s, shape, w_min, power, rho_l, phi, big_x, big_y, out):
+    """Add the canonical-frame force ρ G of one pad of shape ``s`` (``tables[s]``) to ``out``: journal at ρ_L, φ
+    from the lobe's centre (dimensionless), right-hand side (X, Y) in any consistent unit.  Returns (status, w),
+    w the lobe's full-circle film."""
+    n_t, n_phi, n_alpha = tables.shape[1], tables.shape[2], tables.shape[3]
+    cp = shape[SHAPE_CP]
     w = cp - rho_l
     if w < w_min:
         return STATUS_OUTSIDE, w
     rho = math.sqrt(big_x * big_x + big_y * big_y)
     if rho == 0.0:
         return STATUS_OK, w
-    phi = math.atan2(y, u)
     alpha = math.atan2(big_y, big_x)
     turn = 0.0
     if shape[SHAPE_PERIODIC] > 0:  # rotational symmetry: one φ column at φ = 0, α from φ
@@ -139,16 +142,13 @@ def pad_table_force(values, shape, w_min, power, x, y, big_x, big_y, out, work):
     else:
         fa = psi * (n_alpha - 1)
         k0 = max(0, min(int(math.floor(fa)) - 1, n_alpha - 4))
-    wt = work[0:4]
-    wp = work[4:8]
-    wa = work[8:12]
-    _lagrange(t - i0, wt)
+    wt = _lagrange(t - i0)
     if n_phi == 1:
-        wp[0], wp[1], wp[2], wp[3] = 1.0, 0.0, 0.0, 0.0
+        wp = (1.0, 0.0, 0.0, 0.0)
         j0 = 0
     else:
-        _lagrange(fp - j0, wp)
-    _lagrange(fa - k0, wa)
+        wp = _lagrange(fp - j0)
+    wa = _lagrange(fa - k0)
     fy = 0.0
     fz = 0.0
     for ia in range(4):
@@ -163,15 +163,26 @@ def pad_table_force(values, shape, w_min, power, x, y, big_x, big_y, out, work):
             else:  # the plain bearing's one column turned by π: α from φ is α − π, the force turned by π
                 shift_alpha = n_alpha // 2
                 sign = -1.0
+        k = _wrap(k0 + shift_alpha, n_alpha)
         for ib in range(4 if n_phi > 1 else 1):
-            j = (j0 + ib + shift_phi) % n_phi
+            j = _wrap(j0 + ib + shift_phi, n_phi)
             wab = sign * wt[ia] * wp[ib]
-            for ic in range(4):
-                k = (k0 + ic + shift_alpha) % n_alpha
-                weight = wab * wa[ic]
-                fy += weight * values[i, j, k, 0]
-                fz += weight * values[i, j, k, 1]
-    scale = rho / (1.0 - (rho_l / cp) ** 2) ** power
+            if k + 3 < n_alpha:  # the four α nodes in a row (no wrap): the common case, unrolled
+                sy = (wa[0] * tables[s, i, j, k, 0] + wa[1] * tables[s, i, j, k + 1, 0]
+                      + wa[2] * tables[s, i, j, k + 2, 0] + wa[3] * tables[s, i, j, k + 3, 0])
+                sz = (wa[0] * tables[s, i, j, k, 1] + wa[1] * tables[s, i, j, k + 1, 1]
+                      + wa[2] * tables[s, i, j, k + 2, 1] + wa[3] * tables[s, i, j, k + 3, 1])
+            else:
+                sy = 0.0
+                sz = 0.0
+                for ic in range(4):
+                    kc = _wrap(k + ic, n_alpha)
+                    sy += wa[ic] * tables[s, i, j, kc, 0]
+                    sz += wa[ic] * tables[s, i, j, kc, 1]
+            fy += wab * sy
+            fz += wab * sz
+    q = 1.0 - (rho_l / cp) ** 2
+    scale = rho / (q * q if power == 2.0 else q ** power)
     if turn != 0.0:
         cs, sn = math.cos(turn), math.sin(turn)
         fy, fz = cs * fy - sn * fz, sn * fy + cs * fz
@@ -181,14 +192,12 @@ def pad_table_force(values, shape, w_min, power, x, y, big_x, big_y, out, work):
 
 
 @nb.njit(cache=True)
-def pad_min_film(shape, x, y):
-    """Thinnest film h̄ over the pad's arc (canonical frame, edges θ_0 and θ_0 + β)."""
-    cp, delta = shape[SHAPE_CP], shape[SHAPE_DELTA]
-    u = x + delta
-    rho_l = math.sqrt(u * u + y * y)
+def pad_min_film(shape, rho_l, phi):
+    """Thinnest film h̄ over the pad's arc (canonical frame, edges θ_0 and θ_0 + β), the journal at ρ_L, φ from
+    the lobe's centre."""
+    cp = shape[SHAPE_CP]
     if shape[SHAPE_PERIODIC] > 0:
         return cp - rho_l
-    phi = math.atan2(y, u)
     theta0 = shape[SHAPE_THETA0]
     extent = shape[SHAPE_EXTENT]
     inside = (phi - theta0) % (2.0 * math.pi)
@@ -198,25 +207,27 @@ def pad_min_film(shape, x, y):
 
 
 @nb.njit(cache=True)
-def bearing_force(tables, shapes, pads, w_min, power, speed, ey, ez, vy, vz, disp, rate, out, work):
+def bearing_force(tables, shapes, pads, w_min, power, speed, ey, ez, vy, vz, disp, rate, out, work, first=0, end=-1):
     """Film force of one bearing, dimensionless except for the rate unit: ``out`` = Σ_k ρ_k G_k (multiply by
     6μR⁴/c² for newtons).
 
-    Position (ey, ez) is e/c; velocities (vy, vz) are ė/c (1/s); ``disp``, ``rate`` (n_pads,) the pads'
-    displacements d/c and rates ḋ/c (1/s) beyond their static ones; ``speed`` ω (rad/s).  Returns
-    (status, thinnest film h̄ over the pads, index of the pad with the thinnest film)."""
+    The bearing's pads are rows ``first`` … ``end`` − 1 of ``pads`` (default all).  Position (ey, ez) is e/c;
+    velocities (vy, vz) are ė/c (1/s); ``disp``, ``rate`` (its pads) the pads' displacements d/c and rates ḋ/c
+    (1/s) beyond their static ones; ``speed`` ω (rad/s).  Returns (status, thinnest film h̄ over the pads, index
+    of the pad with the thinnest film, from 0)."""
     out[0] = 0.0
     out[1] = 0.0
     status = STATUS_OK
     thinnest = 1e300
     which = 0
     local = work[12:14]
-    for k in range(pads.shape[0]):
-        s = int(pads[k, PAD_SHAPE])
+    stop = pads.shape[0] if end < 0 else end
+    for k in range(stop - first):
+        row = first + k
+        s = int(pads[row, PAD_SHAPE])
         shape = shapes[s]
-        theta_p = pads[k, PAD_CENTRE]
-        cs, sn = math.cos(theta_p), math.sin(theta_p)
-        d = pads[k, PAD_STATIC] + disp[k]
+        cs, sn = pads[row, PAD_COS], pads[row, PAD_SIN]
+        d = pads[row, PAD_STATIC] + disp[k]
         x = ey + d * cs
         y = ez + d * sn
         wy = vy + rate[k] * cs
@@ -229,10 +240,13 @@ def bearing_force(tables, shapes, pads, w_min, power, speed, ey, ez, vy, vz, dis
         big_y = speed * sinc * yc + 2.0 * vyc
         local[0] = 0.0
         local[1] = 0.0
-        code, _ = pad_table_force(tables[s], shape, w_min, power, xc, yc, big_x, big_y, local, work)
+        u = xc + shape[SHAPE_DELTA]
+        rho_l = math.sqrt(u * u + yc * yc)
+        phi = math.atan2(yc, u)
+        code, _ = pad_table_force(tables, s, shape, w_min, power, rho_l, phi, big_x, big_y, local)
         if code != STATUS_OK:
             status = code
-        h = pad_min_film(shape, xc, yc)
+        h = pad_min_film(shape, rho_l, phi)
         if h < thinnest:
             thinnest = h
             which = k
