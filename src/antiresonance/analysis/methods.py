@@ -27,7 +27,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..models.shaft_line import DOF_PER_STATION, ShaftLine
+from ..models.shaft_line import ShaftLine
 from ..solvers.step_rule import StepControl
 from .linear.modes import critical_speeds
 from .linear.response import ResponseResult, unbalance_response
@@ -88,13 +88,6 @@ def assembled_vertical(model) -> np.ndarray:
     return shape
 
 
-def line_vertical(line: ShaftLine) -> np.ndarray:
-    """1 at the y dof of every station of the line (named or not), 0 at z and the rotations."""
-    shape = np.zeros(line.n_dof)
-    shape[0::DOF_PER_STATION] = 1.0
-    return shape
-
-
 def assembled_critical_speeds(model, count: int) -> list[tuple[str, float]]:
     """The lowest ``count`` fixed points :math:`\\omega_k(\\Omega) = \\Omega` (merged damped natural frequencies
     of ``model.system(Ω)``, :func:`~antiresonance.analysis.linear.modes.critical_speeds`), each by two passes from
@@ -152,7 +145,7 @@ ASSEMBLED = Methods(assembled_run_up, assembled_response, assembled_critical_spe
                     "damped natural frequencies at that speed", assembled_station_response, assembled_vertical)
 METHODS: dict[type, Methods] = {
     ShaftLine: Methods(ttmm_run_up, line_response, shaft_line_critical_speeds,
-                       "steady unbalance response peaks, bearings at each speed", line_amplitudes, line_vertical),
+                       "steady unbalance response peaks, bearings at each speed", line_amplitudes, ShaftLine.vertical),
 }
 
 

@@ -119,40 +119,37 @@ class FilmTable:
     def movable(self) -> np.ndarray:
         return self.pads[:, kernels.PAD_MOVABLE] > 0
 
-    def force(self, speed: float, position, velocity=(0.0, 0.0), displacement=None, rate=None) -> np.ndarray:
-        """Film force (F_y, F_z), N, at journal position (m), velocity (m/s), total pad displacements (m, default
-        the static ones) and pad rates (m/s, default 0), journal speed ω ≥ 0 (rad/s); the arguments of
-        :meth:`FilmModel.force <antiresonance.bearings.reynolds.FilmModel.force>`.
-
-        Raises :class:`~antiresonance.bearings.reynolds.FilmContact` where a pad's full-circle film is below
-        ``w_min`` c (outside the table)."""
-        from .reynolds import FilmContact
-
+    def evaluate(self, speed: float, position, velocity=(0.0, 0.0), displacement=None, rate=None):
+        """(status, thinnest film over c, (F_y, F_z) N) at journal position (m), velocity (m/s), total pad
+        displacements (m, default the static ones) and pad rates (m/s, default 0), journal speed ω ≥ 0 (rad/s);
+        status is the kernel's (:data:`~antiresonance.solvers.film_table_kernels.STATUS_OUTSIDE` beyond the
+        table)."""
         c = self.bearing.clearance
         n = self.pads.shape[0]
         static = self.pads[:, kernels.PAD_STATIC]
         disp = np.zeros(n) if displacement is None else np.asarray(displacement, dtype=float) / c - static
         pad_rate = np.zeros(n) if rate is None else np.asarray(rate, dtype=float) / c
-        out, work = np.zeros(2), np.zeros(14)
+        out, work = np.zeros(2), np.zeros(2)
         e = np.asarray(position, dtype=float) / c
         v = np.asarray(velocity, dtype=float) / c
         status, thinnest, _ = kernels.bearing_force(self.values, self.shapes, self.pads, self.w_min, self.power,
                                                     float(speed), e[0], e[1], v[0], v[1], disp, pad_rate, out, work)
+        return status, thinnest, out * self.force_unit
+
+    def force(self, speed: float, position, velocity=(0.0, 0.0), displacement=None, rate=None) -> np.ndarray:
+        """Film force (F_y, F_z), N, for the arguments of :meth:`evaluate` (those of :meth:`FilmModel.force
+        <antiresonance.bearings.reynolds.FilmModel.force>`).
+
+        Raises :class:`~antiresonance.bearings.reynolds.FilmContact` where a pad's full-circle film is below
+        ``w_min`` c (outside the table)."""
+        from .reynolds import FilmContact
+
+        status, thinnest, force = self.evaluate(speed, position, velocity, displacement, rate)
         if status != reynolds_kernels.STATUS_OK:
+            e = np.asarray(position, dtype=float) / self.bearing.clearance
             raise FilmContact(f"journal at e/c = ({e[0]:.4g}, {e[1]:.4g}) is beyond the film table (a pad's "
                               f"full-circle film below {self.w_min:g} c; thinnest film {thinnest:.3g} c)")
-        return out * self.force_unit
-
-    def min_film(self, position, displacement=None) -> float:
-        """Thinnest film over the pads, m, at journal position (m) and total pad displacements (m)."""
-        c = self.bearing.clearance
-        static = self.pads[:, kernels.PAD_STATIC]
-        disp = np.zeros(len(static)) if displacement is None else np.asarray(displacement, float) / c - static
-        out, work = np.zeros(2), np.zeros(14)
-        e = np.asarray(position, dtype=float) / c
-        _, thinnest, _ = kernels.bearing_force(self.values, self.shapes, self.pads, 0.0, self.power, 1.0,
-                                               e[0], e[1], 0.0, 0.0, disp, np.zeros(len(static)), out, work)
-        return thinnest * c
+        return force
 
 
 def _pad_shapes(bearing: JournalBearing, grid: Grid) -> tuple[list[tuple], np.ndarray]:
@@ -224,10 +221,10 @@ def random_states(table: FilmTable, count: int, seed: int = 0, max_eccentricity:
 
 
 def _inside(table: FilmTable, state: dict) -> bool:
-    out, work = np.zeros(2), np.zeros(14)
-    disp = state["displacement"] - table.pads[:, kernels.PAD_STATIC]
-    status, _, _ = kernels.bearing_force(table.values, table.shapes, table.pads, table.w_min, table.power, 1.0,
-                                         *state["position"], *state["velocity"], disp, state["rate"], out, work)
+    """Whether the table reaches ``state`` (dimensionless, evaluated at ω = 1 with c = 1 units)."""
+    c = table.bearing.clearance
+    status, _, _ = table.evaluate(1.0, state["position"] * c, state["velocity"] * c, state["displacement"] * c,
+                                  state["rate"] * c)
     return status == reynolds_kernels.STATUS_OK
 
 

@@ -490,6 +490,12 @@ class ShaftLine:
                 "bearing_stations": [b.station for b in self.bearings],
                 "unbalance_kg_m": [u.magnitude for u in self.unbalances]}
 
+    def vertical(self) -> np.ndarray:
+        """The unit rigid translation in +y of every station (1 at y, 0 at z and the rotations)."""
+        shape = np.zeros(self.n_dof)
+        shape[0::DOF_PER_STATION] = 1.0
+        return shape
+
     @property
     def gyroscopic_matrix(self) -> np.ndarray:
         """G (n × n): the gyroscopic moments are Ω G q̇ (zero without ``gyroscopic``)."""

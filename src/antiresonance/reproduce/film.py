@@ -24,14 +24,13 @@ the same geometries under the same static loads, so the three laws differ only i
 
 from __future__ import annotations
 
-from dataclasses import replace
 from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
 from ..analysis.linear.peaks import peak_in
-from ..analysis.transient.film_stepper import film_run_up, film_stepper
+from ..analysis.transient.film_stepper import PadMotion, film_run_up, film_stepper
 from ..analysis.transient.stepper import RunUp
 from ..analysis.transient.ttmm import ttmm_run_up
 from ..bearings.excitation import Excitation
@@ -85,10 +84,8 @@ def variant(name: str, progress) -> dict:
         with progress(f"variant {name}: pad amplitude for ε_yy = {target}"):
             found = [amplitude_for(film, load, OMEGA0, omega_ex, target) for film, load in zip(films, loads)]
         amplitudes = [a for a, _ in found]
-        moving = replace(line, films=tuple(replace(f, pad_amplitude=a * geometry.clearance)
-                                           for f, a, (geometry, _) in zip(line.films, amplitudes, geometries)))
-        stepper = replace(base, films=film_stepper(moving, Excitation(0.0, omega_ex), "nonlinear", tables,
-                                                   runup).films)
+        stepper = base.with_pad_motion([PadMotion(a * geometry.clearance, omega_ex)
+                                        for a, (geometry, _) in zip(amplitudes, geometries)])
         with progress(f"variant {name}, ε_yy = {target}: sine law, linear pad motion, nonlinear moving pads"):
             runs = {"sine law": ttmm_run_up(linear_line, Excitation(target, omega_ex), runup, spec.control,
                                             criticals=criticals),

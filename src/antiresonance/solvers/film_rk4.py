@@ -179,7 +179,7 @@ def film_runup_chunk(ops, omega_start, accel, h, step_begin, step_end, x, rec, i
     n_out = ops.outputs.shape[0]
     dq = np.empty(n_out)
     film = np.empty(2)
-    work = np.empty(14)
+    work = np.empty(2)
     most = 1
     for b in range(ops.bearings.shape[0]):
         most = max(most, int(ops.bearings[b, B_PAD1] - ops.bearings[b, B_PAD0]))

@@ -214,13 +214,12 @@ def bearing_force(tables, shapes, pads, w_min, power, speed, ey, ez, vy, vz, dis
     The bearing's pads are rows ``first`` … ``end`` − 1 of ``pads`` (default all).  Position (ey, ez) is e/c;
     velocities (vy, vz) are ė/c (1/s); ``disp``, ``rate`` (its pads) the pads' displacements d/c and rates ḋ/c
     (1/s) beyond their static ones; ``speed`` ω (rad/s).  Returns (status, thinnest film h̄ over the pads, index
-    of the pad with the thinnest film, from 0)."""
+    of the pad with the thinnest film, from 0).  ``work`` is a (2,) scratch array."""
     out[0] = 0.0
     out[1] = 0.0
     status = STATUS_OK
     thinnest = 1e300
     which = 0
-    local = work[12:14]
     stop = pads.shape[0] if end < 0 else end
     for k in range(stop - first):
         row = first + k
@@ -238,18 +237,18 @@ def bearing_force(tables, shapes, pads, w_min, power, speed, ey, ez, vy, vz, dis
         sinc = shape[SHAPE_SINC]
         big_x = speed * sinc * (xc + shape[SHAPE_DELTA]) - 2.0 * vzc
         big_y = speed * sinc * yc + 2.0 * vyc
-        local[0] = 0.0
-        local[1] = 0.0
+        work[0] = 0.0
+        work[1] = 0.0
         u = xc + shape[SHAPE_DELTA]
         rho_l = math.sqrt(u * u + yc * yc)
         phi = math.atan2(yc, u)
-        code, _ = pad_table_force(tables, s, shape, w_min, power, rho_l, phi, big_x, big_y, local)
+        code, _ = pad_table_force(tables, s, shape, w_min, power, rho_l, phi, big_x, big_y, work)
         if code != STATUS_OK:
             status = code
         h = pad_min_film(shape, rho_l, phi)
         if h < thinnest:
             thinnest = h
             which = k
-        out[0] += cs * local[0] - sn * local[1]
-        out[1] += sn * local[0] + cs * local[1]
+        out[0] += cs * work[0] - sn * work[1]
+        out[1] += sn * work[0] + cs * work[1]
     return status, thinnest, which

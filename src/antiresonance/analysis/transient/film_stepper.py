@@ -24,7 +24,7 @@ the test (``runup --check-convergence``).
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -32,11 +32,12 @@ from ...bearings.equilibrium import bearing_coefficients
 from ...bearings.film_table import FilmTable
 from ...bearings.reynolds import FilmModel
 from ...errors import InputError, require
-from ...models.system import BearingSlot, Station, place_bearings
+from ...models.system import BearingSlot, RotorSystem, Station, place_bearings
 from ...solvers import film_rk4
 from ...solvers.film_table_kernels import PAD_MOVABLE, PAD_PHASE
 from ...solvers.step_rule import StepControl, step_rule
-from ..linear.static import STANDARD_GRAVITY
+from ..linear.static import STANDARD_GRAVITY, static_reactions
+from ..periodic.harmonic_balance import major_axis
 from .rk4_stepper import SystemStations, rk4_stability_radius
 from .stepper import RunUp, Steady
 
@@ -184,20 +185,15 @@ class FilmRK4(SystemStations):
             self._cache[key] = _linearise(self, np.linspace(runup.speed_start, runup.speed_end, EQUILIBRIUM_SPEEDS))
         return self._cache[key]
 
-    def _linear_system(self, lin: Linearised, index: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(M, C + Ω G, K) with the films' coefficients at equilibrium speed ``index``."""
+    def _linear_system(self, lin: Linearised, index: int) -> RotorSystem:
+        """The linear system with the films' coefficients at equilibrium speed ``index`` (damping C + Ω G)."""
         s = self.system
-        return (s.mass, s.damping + lin.speeds[index] * s.gyroscopic + s.place_bearings(lin.c[:, index]),
-                s.stiffness + s.place_bearings(lin.k[:, index]))
+        return RotorSystem(s.mass, s.stiffness, s.damping + lin.speeds[index] * s.gyroscopic,
+                           s.place_bearings(lin.k[:, index]), s.place_bearings(lin.c[:, index]), s.unbalance,
+                           s.stations, s.parameters, s.bearing_slots)
 
     def _eigenvalues(self, lin: Linearised, index: int) -> np.ndarray:
-        mass, damping, stiffness = self._linear_system(lin, index)
-        n = mass.shape[0]
-        a = np.zeros((2 * n, 2 * n))
-        a[:n, n:] = np.eye(n)
-        a[n:, :n] = -np.linalg.solve(mass, stiffness)
-        a[n:, n:] = -np.linalg.solve(mass, damping)
-        return np.linalg.eigvals(a)
+        return np.linalg.eigvals(self._linear_system(lin, index).state_matrix())
 
     def step(self, excitation, runup: RunUp, control: StepControl) -> tuple[float, dict]:
         if control.step is not None:
@@ -217,11 +213,10 @@ class FilmRK4(SystemStations):
         s = self.system
         radius = np.zeros((lin.speeds.size, len(s.stations)))
         for i, speed in enumerate(lin.speeds):
-            mass, damping, stiffness = self._linear_system(lin, i)
+            mass, damping, stiffness = self._linear_system(lin, i).matrices()
             dynamic = stiffness - speed ** 2 * mass + 1j * speed * damping
             x = s.outputs @ np.linalg.solve(dynamic, speed ** 2 * s.unbalance)
-            for k, st in enumerate(s.stations):
-                radius[i, k] = _major_semi_axis(x[st.iy], x[st.iz])
+            radius[i] = major_axis(x[[st.iy for st in s.stations]], x[[st.iz for st in s.stations]])
         total = radius.max(axis=1)
         peaks = [i for i in range(1, total.size - 1) if total[i] >= total[i - 1] and total[i] > total[i + 1]]
         return Steady(lin.speeds, radius, [(f"critical {k + 1}", float(lin.speeds[i])) for k, i in enumerate(peaks)])
@@ -248,6 +243,11 @@ class FilmRK4(SystemStations):
         self._cache["state"] = state  # the film summary of the run reads it
         return state, 0.0
 
+    def with_pad_motion(self, motions) -> "FilmRK4":
+        """This stepper with film b's pads moving as ``motions[b]`` (a :class:`PadMotion` or None), sharing its
+        cached equilibria and coefficients (they are those of the pads at rest)."""
+        return replace(self, films=tuple(replace(f, motion=m) for f, m in zip(self.films, motions, strict=True)))
+
     def advance(self, state, begin: int, end: int, recorder) -> int:
         return film_rk4.film_runup_chunk(state.operands, state.runup.speed_start, state.runup.acceleration, state.h,
                                          begin, end, state.x, recorder, state.info, state.track)
@@ -267,13 +267,6 @@ def _new_track(count: int) -> np.ndarray:
     track = np.zeros((count, 4))
     track[:, film_rk4.TRACK_MIN_FILM] = np.inf
     return track
-
-
-def _major_semi_axis(y: complex, z: complex) -> float:
-    """Major semi-axis of the ellipse traced by Re[(y, z) e^{iΩt}]."""
-    a = abs(y) ** 2 + abs(z) ** 2
-    b = abs(y * y + z * z)
-    return math.sqrt(0.5 * (a + b))
 
 
 def _linearise(stepper: FilmRK4, speeds: np.ndarray) -> Linearised:
@@ -371,8 +364,6 @@ def film_run_up(stepper: FilmRK4, runup: RunUp, control: StepControl = StepContr
     """Integrate ``stepper`` through ``runup`` (:func:`~antiresonance.analysis.transient.driver.integrate`) and
     return its :class:`~antiresonance.analysis.transient.driver.RunUpResult` with the ``film`` summary
     (:func:`film_summary`); a film contact is the verdict ``"film contact"``, in words."""
-    from dataclasses import replace
-
     from ...bearings.excitation import Excitation
     from .driver import integrate
 
@@ -415,8 +406,7 @@ def shaft_line_rotor(model, fastest: float) -> FilmRotor:
     n = mass.shape[0]
     boundary = [i for slot in system.bearing_slots for i in (slot.iy, slot.iz)]
     interior = [i for i in range(n) if i not in boundary]
-    weight = np.zeros(n)
-    weight[0::4] = -model.lumped_inertia()[0] * (model.gravity or STANDARD_GRAVITY)
+    weight = -(model.gravity or STANDARD_GRAVITY) * mass @ model.vertical()
     k_ii = stiffness[np.ix_(interior, interior)]
     m_ii = mass[np.ix_(interior, interior)]
     psi = -np.linalg.solve(k_ii, stiffness[np.ix_(interior, boundary)])
@@ -467,13 +457,7 @@ def film_stepper(model, excitation, law: str, tables, runup: RunUp | None = None
         if missing:
             raise InputError("bearing.film", missing, "runup --film nonlinear needs every bearing's geometry: "
                                                       "film = 'a bearing file' on each [[bearing]]")
-        from ...models.shaft_line import DOF_PER_STATION
-        from ..linear.static import static_reactions
-
-        vertical = np.zeros(model.n_dof)
-        vertical[0::DOF_PER_STATION] = 1.0  # the rigid translation in +y of every station
-        reactions = static_reactions(model.system(0.0), vertical, model.gravity or STANDARD_GRAVITY).bearings
-        loads = [np.array(row["load_N"], dtype=float) for row in reactions]
+        loads = film_loads(model)
         motions = [(film.pad_amplitude, film.pad_phases_deg) for film in model.films]
         top = runup.speed_end if runup is not None else model.nominal_speed
         rotor = shaft_line_rotor(model, max(top, excitation.omega_ex))
@@ -489,6 +473,13 @@ def film_stepper(model, excitation, law: str, tables, runup: RunUp | None = None
             motion = PadMotion(amplitude, excitation.omega_ex, phases)
         films.append(FilmBearing(table, load, motion))
     return FilmRK4(rotor, tuple(films), law)
+
+
+def film_loads(model) -> list[np.ndarray]:
+    """The static load (W_y, W_z) N each bearing of shaft line ``model`` carries: its reaction under gravity
+    (``[rotor] gravity``, 9.80665 m/s² where it is 0) on rigid supports."""
+    reactions = static_reactions(model.system(0.0), model.vertical(), model.gravity or STANDARD_GRAVITY).bearings
+    return [np.array(row["load_N"], dtype=float) for row in reactions]
 
 
 def film_geometries(model) -> list[tuple]:
