@@ -27,14 +27,11 @@ class FilmSetup:
 def film_setup(line, speed_start: float, speed_end: float) -> FilmSetup:
     """The :class:`FilmSetup` of shaft line ``line`` (every bearing with a film) over [speed_start, speed_end]
     rad/s."""
-    from ..analysis.linear.static import STANDARD_GRAVITY
-    from ..analysis.methods import static_equilibrium
-    from ..analysis.transient.film_stepper import film_geometries
+    from ..analysis.transient.film_stepper import film_geometries, film_loads
 
     geometries = film_geometries(line)
     tables = [cached_film_table(geometry, grid) for geometry, grid in geometries]
-    loads = [np.array(row["load_N"], dtype=float)
-             for row in static_equilibrium(line, line.gravity or STANDARD_GRAVITY).bearings]
+    loads = film_loads(line)
     speeds = np.linspace(speed_start, speed_end, TABLE_SPEEDS)
     linear_line = replace(line, bearings=tuple(
         replace(b, bearing=cached_table(geometry, load, grid, speeds, "hold")[0])

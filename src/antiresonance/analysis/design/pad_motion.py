@@ -17,7 +17,7 @@ film confirms a lower peak than the unmodulated line's and the run is stable.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -28,7 +28,7 @@ from ...bearings.periodic import PeriodicCoefficients
 from ...bearings.reynolds import FilmModel
 from ...errors import require
 from ..linear.peaks import peak_in
-from ..transient.film_stepper import film_run_up, film_stepper
+from ..transient.film_stepper import PadMotion, film_run_up, film_stepper
 from ..transient.stepper import RunUp
 from ..transient.ttmm import ttmm_run_up
 
@@ -119,9 +119,10 @@ def design_pad_motion(line, setup, problem: PadDesignProblem, acceleration: floa
     usable = [c for c in candidates if c["stable"] and math.isfinite(c["critical_peak_m"])]
     ranked = sorted(usable or candidates, key=lambda c: c["critical_peak_m"])[:problem.verify]
     runup = RunUp(VERIFY[0] * speed, VERIFY[1] * speed, acceleration)
-    base = film_stepper(line, Excitation(), "nonlinear", setup.tables, runup)
+    # one reduction for the unmodulated line and every candidate: its modes cover the top of the searched Ω_ex
+    base = film_stepper(line, Excitation(0.0, problem.omega_ex_high), "nonlinear", setup.tables, runup)
     before = film_run_up(base, runup, control)
-    checks = [(_verify(line, setup, problem, c, runup, control, base, before), c) for c in ranked]
+    checks = [(_verify(setup, problem, c, runup, control, base, before), c) for c in ranked]
     for check, candidate in checks:
         candidate["nonlinear_critical_peak_m"] = check["critical_peak_m"]
     verified, best = min(checks, key=lambda pair: pair[0]["critical_peak_m"] if pair[0]["stable"] else math.inf)
@@ -140,14 +141,12 @@ def design_pad_motion(line, setup, problem: PadDesignProblem, acceleration: floa
                        "patterns": list(problem.patterns), "verified_candidates": len(checks)}}
 
 
-def _verify(line, setup, problem, best, runup, control, base, before) -> dict:
+def _verify(setup, problem, best, runup, control, base, before) -> dict:
     """The nonlinear run-up at candidate ``best`` beside the unmodulated one (``base``, its run ``before``)."""
     speed = problem.speed
-    excitation = Excitation(0.0, best["omega_ex_rad_s"])
-    moving = replace(line, films=tuple(
-        replace(f, pad_amplitude=best["amplitude_over_clearance"] * geometry.clearance, pad_phases_deg=tuple(p))
-        for f, (geometry, _), p in zip(line.films, setup.geometries, best["phases_deg"])))
-    stepper = replace(base, films=film_stepper(moving, excitation, "nonlinear", setup.tables, runup).films)
+    stepper = base.with_pad_motion([
+        PadMotion(best["amplitude_over_clearance"] * geometry.clearance, best["omega_ex_rad_s"], tuple(p))
+        for (geometry, _), p in zip(setup.geometries, best["phases_deg"])])
     after = film_run_up(stepper, runup, control)
     return {"film": "nonlinear", "window_rad_s": [runup.speed_start, runup.speed_end],
             "critical_peak_m": _peak(after, problem.output, speed),
