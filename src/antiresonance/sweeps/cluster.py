@@ -18,8 +18,8 @@ def dask_client(scheduler: str | None = None, workers: int | None = None):
     :data:`CONNECT_TIMEOUT` s for it to answer, otherwise to a LocalCluster started in this process with
     ``workers`` ≥ 1 worker processes (default one per core), one thread each (the kernels are single-threaded
     Numba), without the workers' statistical profiler (it samples every task's stack every 10 ms, CPU the
-    sweep's own tasks need when there is one worker per core), Dask's logs below errors silenced here and below
-    critical in the workers (a task cancelled by a stop is no warning, a worker's heartbeat to the scheduler a
+    sweep's own tasks need when there is one worker per core), Dask's logs below errors silenced here (the
+    scheduler's below critical: :func:`_quiet_logs`) and below critical in the workers (a task cancelled by a stop is no warning, a worker's heartbeat to the scheduler a
     stop has closed no traceback: :func:`_quiet_worker_logs`).  Closed on exit, within :data:`CLOSE_TIMEOUT` s per step.  Never the
     process's default client: the tasks are submitted to it explicitly, and a default client (even one whose
     connection failed) would make every later NetCDF write of the process take a lock from that scheduler."""
@@ -151,13 +151,17 @@ def _quiet_worker_logs() -> None:
 @contextmanager
 def _quiet_logs():
     """Dask's warnings about workers and connections closing (a sweep interrupted or ended) and about its
-    dashboard port being taken (another cluster on this machine) silenced."""
+    dashboard port being taken (another cluster on this machine) silenced; the in-process scheduler's errors
+    too.  A sweep stopped by Ctrl-C cancels its tasks while the client may still be fetching a finished one's
+    result, and the scheduler logged ``Couldn't gather keys`` before the one "interrupted" line (one run in
+    five of ``tests/sweeps/test_interrupt_quiet.py``).  What fails in the scheduler while the sweep runs
+    reaches it anyway, as the exception of the task's future."""
     import warnings
 
     loggers = [logging.getLogger(name) for name in LOGGERS]
     levels = [logger.level for logger in loggers]
     for logger in loggers:
-        logger.setLevel(logging.ERROR)
+        logger.setLevel(logging.CRITICAL if logger.name == "distributed.scheduler" else logging.ERROR)
     try:
         with warnings.catch_warnings():
             warnings.filterwarnings("ignore", message="Port .* is already in use", category=UserWarning)
