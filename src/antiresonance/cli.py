@@ -109,11 +109,12 @@ def _run(argv: list[str] | None) -> int:
     if not getattr(args, "handler", None):
         parser().print_help()
         return 2
+    from .analysis.linear.speed_states import shared_speed_states
     from .errors import InputError
     from .solvers.threads import blas_threads
 
-    try:
-        with warnings.catch_warnings(), blas_threads():
+    try:  # one command: its analyses share the modes they solve at each speed
+        with warnings.catch_warnings(), blas_threads(), shared_speed_states():
             warnings.showwarning = _one_line_warning(warnings.showwarning)
             return args.handler(args)
     except InputError as error:

@@ -12,7 +12,7 @@ import tomli_w
 
 from antiresonance.errors import InputError
 from antiresonance.io.model_file import build
-from antiresonance.io.ross_file import PCHIP_TOLERANCE, convert, read_ross_file, shaft_line_data
+from antiresonance.io.ross_file import convert, read_ross_file, shaft_line_data
 
 FIXTURE = Path(__file__).resolve().parents[1] / "validation" / "data" / "ross23_tapered.toml"
 
@@ -87,20 +87,21 @@ def test_convert_cli_writes_a_model_that_loads(tmp_path):
     assert "eigenvalues" in process.stdout
 
 
-def test_a_converted_speed_table_covers_the_run_and_holds_beyond_so_the_model_loads(ross_data, tmp_path):
+def test_a_converted_speed_table_extrapolates_linearly_as_ross_so_the_model_loads(ross_data, tmp_path):
     """ROSS tables rarely start at rest (the run-up here does) and ``--speed-end`` may pass their last speed: a
-    speed-dependent bearing is written with ``extrapolate = "hold"`` (issue 11), a constant one without it.  Over
-    the run's range it carries ROSS's linear extrapolation from the end intervals (issue 23), beyond it holds."""
+    speed-dependent bearing is written with ROSS's own linear extrapolation from the end intervals, ``extrapolate =
+    "linear"`` (issue 23; it was a row at the run's end and hold beyond), a constant one without it."""
     data = tomllib.loads(FIXTURE.read_text())
     for name in ("BearingElement_Bearing 0", "BearingElement_Bearing 1"):
         data[name]["frequency"] = [100.0, 500.0, 1000.0]
     converted = shaft_line_data(data, 2, speed_end=1500.0)
-    assert [bearing["extrapolate"] for bearing in converted["bearing"]] == ["hold", "hold"]
+    assert [bearing["extrapolate"] for bearing in converted["bearing"]] == ["linear", "linear"]
+    assert [row[0] for row in converted["bearing"][0]["coefficients"]] == [100.0, 500.0, 1000.0]  # ROSS's rows
     bearing = build(converted).model.bearings[0]
     kxx = data["BearingElement_Bearing 0"]["kxx"]  # [1e7, 1.4e7, 2e7]: K_zz
     assert bearing.at(0.0)[0][1, 1] == pytest.approx(kxx[0] - 100.0 * (kxx[1] - kxx[0]) / 400.0, rel=1e-12)
     assert bearing.at(1500.0)[0][1, 1] == pytest.approx(kxx[2] + 500.0 * (kxx[2] - kxx[1]) / 500.0, rel=1e-12)
-    np.testing.assert_array_equal(bearing.at(2000.0)[0], bearing.at(1500.0)[0])
+    assert bearing.at(2000.0)[0][1, 1] == pytest.approx(kxx[2] + 1000.0 * (kxx[2] - kxx[1]) / 500.0, rel=1e-12)
     constant = tomllib.loads(FIXTURE.read_text())
     for name in ("BearingElement_Bearing 0", "BearingElement_Bearing 1"):
         table = constant[name]
@@ -114,7 +115,7 @@ def test_a_converted_speed_table_covers_the_run_and_holds_beyond_so_the_model_lo
     process = subprocess.run([sys.executable, "-m", "antiresonance.cli", "convert", str(path), "--out", str(out),
                               "--divisions", "2", "--speed-end", "1500"], capture_output=True, text=True)
     assert process.returncode == 0, process.stderr
-    assert tomllib.loads(out.read_text())["bearing"][0]["extrapolate"] == "hold"
+    assert tomllib.loads(out.read_text())["bearing"][0]["extrapolate"] == "linear"
 
 
 # ---- ROSS 3.x files: speed tables, rotor damping, losses, PCHIP tables, seals, sleeves (issue 23) ----------------
@@ -208,18 +209,18 @@ def test_convert_cli_refuses_a_loss_and_lists_it_with_allow_loss(tmp_path):
     process = subprocess.run(command + ["--allow-loss", "--json"], capture_output=True, text=True)
     assert process.returncode == 0, process.stderr
     summary = json.loads(process.stdout)
-    assert summary["lost"] == ["BearingElement_Bearing 0.mxx = [1.0, 1.0, 1.0]: added mass of a bearing or seal "
-                               "is not supported"]
+    assert summary["lost"] == ["BearingElement_Bearing 0.mxx = [1.0, 1.0, 1.0]: added mass of a bearing is not "
+                               "supported (a seal's is)"]
     assert summary["tables"]["ross_interpolation"] == "pchip"
     text = out.read_text()
     assert "# NOT CONVERTED (1 ROSS fields, --allow-loss):\n#   BearingElement_Bearing 0.mxx" in text
     assert "# speed tables: ROSS pchip" in text
 
 
-def test_pchip_tables_are_resampled_within_the_tolerance_and_extrapolated_as_ross():
-    """ROSS 3.x: SciPy PCHIP through the table, linear from the end slopes outside it.  The converted rows
-    follow it within PCHIP_TOLERANCE of the largest entry between ROSS's speeds, and carry the linear
-    extrapolation to the run's range (here [0, 1500] rad/s) before holding."""
+def test_pchip_tables_are_converted_as_pchip_and_extrapolated_as_ross():
+    """ROSS 3.x: SciPy PCHIP through the table, linear from the end slopes outside it.  The converted table is
+    ROSS's rows with ``interpolation = "pchip"`` and ``extrapolate = "linear"``: the same curve everywhere (it was
+    resampled to within PCHIP_TOLERANCE and held beyond the run's range)."""
     from scipy.interpolate import PchipInterpolator
 
     data = _as_speed_table(_ross31())
@@ -228,46 +229,61 @@ def test_pchip_tables_are_resampled_within_the_tolerance_and_extrapolated_as_ros
     table["kxx"], table["kxy"] = [1e7, 1.2e7, 1.9e7, 2e7], [1e6, 3e6, 3.5e6, 5e6]
     for key in ("kyx", "kyy", "cxx", "cxy", "cyx", "cyy"):
         table[key] = table[key] + [table[key][-1] * 1.1]
+    written = shaft_line_data(data, 2, speed_end=1500.0)["bearing"][0]
+    assert (written["interpolation"], written["extrapolate"]) == ("pchip", "linear")
+    assert [row[0] for row in written["coefficients"]] == table["speed"]
     bearing = build(shaft_line_data(data, 2, speed_end=1500.0)).model.bearings[0]
     s = np.array(table["speed"])
     kxx, kxy = PchipInterpolator(s, table["kxx"]), PchipInterpolator(s, table["kxy"])
     speeds = np.linspace(100.0, 1000.0, 401)
     k = np.array([bearing.at(w)[0] for w in speeds])
-    scale = max(abs(v) for key in ("kxx", "kxy", "kyx", "kyy") for v in table[key])  # the largest K entry
-    assert np.max(np.abs(k[:, 1, 1] - kxx(speeds))) < 1.1 * PCHIP_TOLERANCE * scale  # checked at midpoints
-    assert np.max(np.abs(k[:, 1, 0] + kxy(speeds))) < 1.1 * PCHIP_TOLERANCE * scale
-    assert np.max(np.abs(k[:, 1, 1] - np.interp(speeds, s, table["kxx"]))) > 20 * PCHIP_TOLERANCE * scale
+    np.testing.assert_allclose(k[:, 1, 1], kxx(speeds), rtol=1e-13)
+    np.testing.assert_allclose(-k[:, 1, 0], kxy(speeds), rtol=1e-13)
     slope_low, slope_high = kxx.derivative()(100.0), kxx.derivative()(1000.0)
     assert bearing.at(0.0)[0][1, 1] == pytest.approx(1e7 - 100.0 * slope_low, rel=1e-12)
     assert bearing.at(50.0)[0][1, 1] == pytest.approx(1e7 - 50.0 * slope_low, rel=1e-12)
     assert bearing.at(1500.0)[0][1, 1] == pytest.approx(2e7 + 500.0 * slope_high, rel=1e-12)
-    assert bearing.at(2000.0)[0][1, 1] == bearing.at(1500.0)[0][1, 1]  # beyond the run's range: held
+    assert bearing.at(2000.0)[0][1, 1] == pytest.approx(2e7 + 1000.0 * slope_high, rel=1e-12)  # ROSS's, not held
     linear = _as_speed_table(_ross31())
     linear["BearingElement_Bearing 0"]["interpolation"] = "linear"
-    rows = shaft_line_data(linear, 2, speed_end=1000.0)["bearing"][0]["coefficients"]
-    assert [row[0] for row in rows] == [0.0, 500.0, 1000.0]  # a linear table is not resampled
+    rows = shaft_line_data(linear, 2, speed_end=1000.0)["bearing"][0]
+    assert [row[0] for row in rows["coefficients"]] == [0.0, 500.0, 1000.0] and "interpolation" not in rows
 
 
-def test_seals_are_converted_named_and_summed_with_a_bearing_at_their_node():
+def test_seals_are_converted_as_seals_beside_a_bearing_and_two_at_a_node_summed():
+    """A ROSS SealElement is a [[seal]] named by its tag, also at a bearing's node; its constant mass
+    coefficients are the seal's mass (ROSS frame mapped as K); two seals at one node are one [[seal]], their
+    tables summed on the union of their speeds."""
     data = _as_speed_table(_ross31())
     seal = {key: value for key, value in data["BearingElement_Bearing 1"].items()}
     seal.update(n=6, tag="Seal 1", color="#77ACA2", scale_factor=0.5)
+    seal.update(mxx=[2.0] * 3, myy=[3.0] * 3, mxy=[0.5] * 3, myx=[-0.25] * 3, mzz=[0.0] * 3)
     data["SealElement_Seal 1"] = seal
     conversion = convert(data, 2)
-    assert conversion.seals == [("Seal 1", "node6")]
-    names = {row["name"]: row["station"] for row in conversion.model["bearing"]}
-    assert names == {"Bearing 0": "node0", "Bearing 1": "node12", "Seal 1": "node6"}
+    assert conversion.seals == [("Seal 1", "node6")] and conversion.lost == []
+    assert [row["name"] for row in conversion.model["bearing"]] == ["Bearing 0", "Bearing 1"]
+    (written,) = conversion.model["seal"]
+    assert (written["name"], written["station"]) == ("Seal 1", "node6")
+    assert written["mass"] == [[3.0, 0.25], [-0.5, 2.0]]  # [[myy, -myx], [-mxy, mxx]]
     line = build(conversion.model).model
-    alone = [b for b in line.bearings if b.name == "Seal 1"][0]
-    np.testing.assert_array_equal(alone.stiffness, [b for b in line.bearings if b.name == "Bearing 1"][0].stiffness)
-    data["SealElement_Seal 1"].update(n=12, speed=[0.0, 250.0, 1000.0])  # at Bearing 1's node, other speeds
-    data["SealElement_Seal 1"]["interpolation"] = data["BearingElement_Bearing 1"]["interpolation"] = "linear"
-    summed = [row for row in convert(data, 2).model["bearing"] if row["station"] == "node12"]
-    assert len(summed) == 1 and summed[0]["name"] == "Bearing 1 + Seal 1"
-    table = build(shaft_line_data(data, 2)).model.bearings[1]
+    np.testing.assert_array_equal(line.seals[0].at(250.0)[0], line.bearings[1].at(250.0)[0])
+    data["SealElement_Seal 1"]["n"] = 12  # at Bearing 1's node: beside it
+    line = build(convert(data, 2).model).model
+    assert [s.station for s in line.seals] == ["node12"] and len(line.bearings) == 2
+    data["SealElement_Seal 1"]["myy"] = [3.0, 3.1, 3.2]  # a speed-dependent mass: listed, not converted
+    assert convert(data, 2).lost == ["SealElement_Seal 1.myy = [3.0, 3.1, 3.2]: a seal's added mass must not "
+                                     "change with speed (a constant one is converted)"]
+    data["SealElement_Seal 1"]["myy"] = [3.0] * 3
+    data["SealElement_Seal 2"] = {**data["SealElement_Seal 1"], "tag": "Seal 2", "speed": [0.0, 250.0, 1000.0]}
+    data["SealElement_Seal 1"]["interpolation"] = data["SealElement_Seal 2"]["interpolation"] = "linear"
+    conversion = convert(data, 2)
+    (summed,) = conversion.model["seal"]
+    assert summed["name"] == "Seal 1 + Seal 2" and conversion.tables["summed"] == ["Seal 1 + Seal 2"]
+    assert summed["mass"] == [[6.0, 0.5], [-1.0, 4.0]]
+    table = build(conversion.model).model.seals[0]
     np.testing.assert_array_equal(table.speeds[:4], [0.0, 250.0, 500.0, 1000.0])
-    b1 = data["BearingElement_Bearing 1"]
-    expected = np.interp(250.0, b1["speed"], b1["kxx"]) + data["SealElement_Seal 1"]["kxx"][1]
+    s1 = data["SealElement_Seal 1"]
+    expected = np.interp(250.0, s1["speed"], s1["kxx"]) + data["SealElement_Seal 2"]["kxx"][1]
     assert table.at(250.0)[0][1, 1] == pytest.approx(expected, rel=1e-12)
 
 
@@ -315,5 +331,6 @@ def test_the_compressor_converts_with_its_seals_and_sleeves():
     assert conversion.lost == [] and conversion.sleeves == 36 and len(conversion.seals) == 12
     line = build(conversion.model).model
     assert line.total_mass == pytest.approx(246.87036435603625, rel=1e-12)
-    assert line.n_stations == 221 and len(line.bearings) == 14
-    assert conversion.tables["axis"] == "speed" and conversion.tables["resampled_max_deviation"] <= PCHIP_TOLERANCE
+    assert line.n_stations == 221 and len(line.bearings) == 2 and len(line.seals) == 12
+    assert conversion.tables["axis"] == "speed" and conversion.tables["summed"] == []
+    assert {s.coefficients.interpolation for s in line.seals} == {"pchip"}

@@ -155,7 +155,8 @@ REFUSED = [  # (kind, key path, bad value) that the reader refuses naming the ke
     ("shaft_line", "rotor.poisson_ratio", 0.5),
     ("shaft_line", "added_mass[0].mass", -1.0),
     ("shaft_line", "bearing[0].stifness", 1.0),
-    ("shaft_line", "bearing[0].extrapolate", "linear"),
+    ("shaft_line", "bearing[0].extrapolate", "cubic"),
+    ("shaft_line", "bearing[0].interpolation", "spline"),
     ("shaft_line", "bearing[0].coefficients", [[-32.0] + [1.0] * 8]),
     ("shaft_line", "bearing[0].coefficients", [[32.0] + [1.0] * 7]),
     ("shaft_line", "unbalance[0].station", DELETE),
@@ -227,7 +228,8 @@ def test_the_reference_has_a_row_for_every_key_with_its_unit_default_and_range()
     assert "| `youngs_modulus` | Pa | `2.1e11` | number, > 0 |" in text
     assert ("| `disc_mass` | kg | required | number, > 0 | disc mass m_d (plausible 0.001 to 1e6 kg: outside, a warning; "
             "beyond 1e-12 to 1e15 kg, an error) |") in text
-    assert '| `extrapolate` |  | — | `"error"` \\| `"hold"` |' in text
+    assert '| `extrapolate` |  | — | `"error"` \\| `"hold"` \\| `"linear"` |' in text
+    assert '| `interpolation` |  | — | `"linear"` \\| `"pchip"` |' in text
     assert "### `[[bearing.pad]]`" in text and "### `[materials.NAME]`" in text
     assert text.count("### `[excitation]`") == 1  # shared sections once, for both model kinds
     for kind, layout in LAYOUTS.items():

@@ -104,14 +104,16 @@ def test_converted_compressor_modes_match_ross31(compressor, speed):
     assert np.all(log_dec > 0)  # stable at each speed, as in ROSS
 
 
-@pytest.mark.slow  # ~20 eigenvalue problems of 1768 states
+@pytest.mark.slow  # ~30 eigenvalue problems of 1768 states
 def test_converted_compressor_critical_speeds_match_ross31(compressor):
     """1× critical speeds as ROSS's run_critical_speed defines them: the speed Ω where the k-th mode's wd equals Ω
     (ROSS's undamped axial and torsional modes, log dec 0, left out), found here by fixed-point iteration from
-    ROSS's value; the first 4 (1010-2033 rad/s) within 0.2 % and their log decs within 2 %.  Open: the 5th
-    (ROSS 2151.2 rad/s) comes out 0.76 % lower here, though the modes at 500-1100 rad/s agree within 0.15 %."""
+    ROSS's value; the first 6 (1010-2258 rad/s) within 0.2 % (measured ≤ 0.05 %) and their log decs within 2 %.
+    The 5th and 6th lie above every table's last speed (2094.4 rad/s): they agree since the converted tables
+    extrapolate linearly as ROSS's do (holding the end values, as converted files did before, put the 5th 0.76 %
+    low)."""
     ross = REFERENCE["critical_speeds"]
-    lateral = [(wd, ld) for wd, ld in zip(ross["wd_rad_s"], ross["log_dec"]) if ld != 0.0][:4]
+    lateral = [(wd, ld) for wd, ld in zip(ross["wd_rad_s"], ross["log_dec"]) if ld != 0.0][:6]
     for k, (critical, log_dec_ross) in enumerate(lateral):
         speed = critical
         for _ in range(5):
@@ -121,6 +123,28 @@ def test_converted_compressor_critical_speeds_match_ross31(compressor):
                 break
         assert speed / critical - 1 == pytest.approx(0.0, abs=2e-3), k
         assert log_dec[k] == pytest.approx(log_dec_ross, rel=2e-2), k
+
+
+CONVERGED = 5e-4  # modes 1-10 move by less than this (relative) when the divisions double: the default's criterion
+
+
+def test_the_default_divisions_are_the_fewest_at_which_the_compressor_modes_converge():
+    """``convert --divisions``: the 10 lowest lateral modes at 800 rad/s at N = 2, 4, 8 segments per ROSS element.
+    Doubling the default (4) moves each by less than 0.05 % (measured ≤ 0.017 %, mode 9), halving it by more
+    (measured 0.070 %); the change shrinks 4× per doubling (the lumped model's order 2).  Measured (%, modes
+    1-10, N → 2N): N = 1: ≤ 0.28, N = 2: ≤ 0.070, N = 4: ≤ 0.017, N = 8: ≤ 0.0043; at N = 4 every mode is within
+    0.07 % of ROSS's own (consistent-element) mesh."""
+    from antiresonance.io.ross_file import DEFAULT_DIVISIONS
+
+    data = read_ross_file(COMPRESSOR)
+    wd = {n: lateral_modes(build(shaft_line_data(data, n)).model, 800.0, MODES)[0]
+          for n in (DEFAULT_DIVISIONS // 2, DEFAULT_DIVISIONS, 2 * DEFAULT_DIVISIONS)}
+    coarse = np.abs(wd[DEFAULT_DIVISIONS // 2] / wd[DEFAULT_DIVISIONS] - 1)
+    fine = np.abs(wd[DEFAULT_DIVISIONS] / wd[2 * DEFAULT_DIVISIONS] - 1)
+    assert np.max(fine) < CONVERGED < np.max(coarse)
+    assert 3.0 < np.max(coarse) / np.max(fine) < 5.0  # order 2
+    ross = np.array(REFERENCE["speeds_rad_s"]["800"]["wd_rad_s"][:MODES])
+    assert np.max(np.abs(wd[DEFAULT_DIVISIONS] / ross - 1)) < 1e-3
 
 
 def test_shipped_compressor_example_is_the_converted_fixture():

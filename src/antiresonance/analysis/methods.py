@@ -171,9 +171,12 @@ def station_response(model, speeds: np.ndarray) -> np.ndarray:
 
 def static_equilibrium(model, gravity: float):
     """The bearings' static reactions and the shaft's deflection under ``gravity`` m/s²
-    (:func:`~antiresonance.analysis.linear.static.static_reactions`, rigid supports)."""
+    (:func:`~antiresonance.analysis.linear.static.static_reactions`, rigid supports; a shaft line's seals are
+    left out: no support, and their fluid added mass has no weight)."""
     from .linear.static import static_reactions
 
+    if getattr(model, "seals", ()):
+        model = model.without_seals()
     return static_reactions(model.system(0.0), methods_of(model).vertical(model), gravity)
 
 

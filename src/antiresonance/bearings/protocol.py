@@ -12,14 +12,15 @@ Implementations:
 
 =================================================  =============================================================
 :class:`~antiresonance.bearings.linear.LinearBearing`          constant K, C at every speed
-:class:`~antiresonance.bearings.speed_table.SpeedTable`        K, C tabulated over speed, linear in between
+:class:`~antiresonance.bearings.speed_table.SpeedTable`        K, C tabulated over speed, linear or PCHIP between
 :class:`~antiresonance.bearings.fluid_film.FluidFilmBearing`   a Reynolds geometry under a load, solved at the speed
 =================================================  =============================================================
 
 A new kind of bearing implements :class:`Bearing`: ``name``, ``speed_range``, ``coefficients(speed)`` and
 ``breakpoints()``, the piecewise-linear form in speed that the compiled run-up kernels interpolate (exact for
-a table, one point for a constant bearing).  :meth:`~antiresonance.bearings.speed_table.SpeedTable.sampled`
-turns any bearing into a table, so a Reynolds result *is* a bearing a rotor can use.
+a linear table, within a stated tolerance for a PCHIP one, one point for a constant bearing).
+:meth:`~antiresonance.bearings.speed_table.SpeedTable.sampled` turns any bearing into a table, so a Reynolds
+result *is* a bearing a rotor can use.
 
 The periodic part of an adjustable bearing — its coefficients varying at the pad frequency Ω_ex — is not a
 property of the bearing but of how it is driven: an :class:`~antiresonance.bearings.excitation.Excitation`
@@ -50,3 +51,17 @@ class Bearing(Protocol):
     def coefficients(self, speed: float) -> tuple[np.ndarray, np.ndarray]: ...
 
     def breakpoints(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]: ...
+
+
+def coefficients_over(bearing: Bearing, speeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(K (m, 2, 2), C (m, 2, 2)) of ``bearing`` at each of ``speeds`` rad/s: one vectorised interpolation for a
+    table (:meth:`~antiresonance.bearings.speed_table.SpeedTable.rows`, after the range check of
+    ``coefficients``), else ``coefficients`` at each speed."""
+    speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+    if hasattr(bearing, "rows") and speeds.size:
+        bearing.coefficients(float(np.min(speeds)))  # the range checks of the slowest and fastest speeds
+        bearing.coefficients(float(np.max(speeds)))
+        rows = bearing.rows(speeds)
+        return rows[:, :4].reshape(-1, 2, 2), rows[:, 4:].reshape(-1, 2, 2)
+    pairs = [bearing.coefficients(float(w)) for w in speeds]
+    return (np.array([k for k, _ in pairs]).reshape(-1, 2, 2), np.array([c for _, c in pairs]).reshape(-1, 2, 2))

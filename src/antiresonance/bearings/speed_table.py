@@ -1,10 +1,22 @@
-r"""Speed-dependent bearing coefficients: a table over speed, linearly interpolated in between.
+r"""Speed-dependent bearing coefficients: a table over speed, interpolated in between.
 
 A :class:`SpeedTable` is a :class:`~antiresonance.bearings.protocol.Bearing`: the 8 coefficients of one bearing
-at N speeds (rad/s, increasing), each entry interpolated linearly in speed by :meth:`SpeedTable.coefficients`.
-Outside the tabulated range it raises an :class:`~antiresonance.errors.InputError` naming the bearing and the
-range, unless it was built with ``extrapolate = "hold"`` (end values held).  A one-speed table is constant
-at every speed (the one-row form of a linear bearing in shaft-line files).  A table from the Reynolds solver
+at N speeds (rad/s, increasing), each entry interpolated in speed by :meth:`SpeedTable.coefficients`, linearly
+(``interpolation = "linear"``, the default) or by the shape-preserving piecewise-cubic Hermite interpolant
+(``"pchip"``, Fritsch & Carlson, *SIAM J. Numer. Anal.* 17, 1980; SciPy's ``PchipInterpolator``, what ROSS 3.x
+uses): C¹, through every row, and monotone on every interval where the rows are (no overshoot).  Outside the
+tabulated range it raises an :class:`~antiresonance.errors.InputError` naming the bearing and the range, unless
+it was built with ``extrapolate = "hold"`` (end values held) or ``"linear"`` (straight on from each end with the
+interpolant's end slope: the end interval's for a linear table, PCHIP's end derivative for a PCHIP one, as ROSS
+extrapolates).  A one-speed table is constant at every speed (the one-row form of a linear bearing in
+shaft-line files); a two-speed PCHIP table is the straight line.
+
+:meth:`SpeedTable.breakpoints`, the piecewise-linear form the compiled run-up kernels interpolate, is the table
+itself when linear; a PCHIP table's is its curve sampled on each interval cut in 2, 4, …, :data:`MAX_CUTS` until
+the chord is within :data:`BREAKPOINT_TOLERANCE` of the curve at every cut's midpoint (relative to the table's
+largest stiffness, or damping, entry; :attr:`SpeedTable.breakpoint_deviation` is what was reached).  Beyond its
+ends the breakpoints hold; :meth:`SpeedTable.over` gives the breakpoints that also carry a linear extrapolation
+over a run's speed range.  A table from the Reynolds solver
 (:func:`~antiresonance.bearings.equilibrium.coefficient_table`) also carries the equilibrium (ε, attitude,
 Sommerfeld number, load); a table from rows or sampled from another bearing (:meth:`SpeedTable.sampled`)
 leaves them NaN::
@@ -22,6 +34,7 @@ from __future__ import annotations
 import io
 import math
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 
@@ -32,7 +45,10 @@ from .coefficients import BearingCoefficients
 ENTRIES = ("yy", "yz", "zy", "zz")
 CSV_COLUMNS = ("speed_rad_s", "eccentricity", "attitude_deg", "sommerfeld",
                *(f"K_{e}" for e in ENTRIES), *(f"C_{e}" for e in ENTRIES))
-EXTRAPOLATION = ("error", "hold")
+EXTRAPOLATION = ("error", "hold", "linear")
+INTERPOLATION = ("linear", "pchip")
+BREAKPOINT_TOLERANCE = 1e-4  # a PCHIP table's breakpoints: chord within this fraction of its largest entry
+MAX_CUTS = 64  # at most this many breakpoint intervals per interval of a PCHIP table
 
 
 def _unknown(n: int) -> np.ndarray:
@@ -50,8 +66,11 @@ class SpeedTable:
     eccentricity, attitude_deg, sommerfeld : (n,) equilibrium ε, attitude angle (degrees) and S (NaN: unknown)
     load : (2,) load vector (W_y, W_z), N (NaN: unknown)
     name, method : str
-    extrapolate : {"error", "hold"}
-        Outside the tabulated speeds: raise (default) or hold the end values.
+    extrapolate : {"error", "hold", "linear"}
+        Outside the tabulated speeds: raise (default), hold the end values, or go on linearly with the end slopes.
+    interpolation : {"linear", "pchip"}
+        Between the tabulated speeds: linear (default), or shape-preserving piecewise-cubic Hermite (module
+        docstring).
     """
 
     speeds: np.ndarray
@@ -64,6 +83,7 @@ class SpeedTable:
     name: str = ""
     method: str = "reynolds"
     extrapolate: str = "error"
+    interpolation: str = "linear"
 
     def __post_init__(self) -> None:
         speeds = np.asarray(self.speeds, dtype=float).reshape(-1)
@@ -84,6 +104,8 @@ class SpeedTable:
             require(getattr(self, key).shape == (n,), key, getattr(self, key).shape, f"must be ({n},)")
         require(self.extrapolate in EXTRAPOLATION, "extrapolate", self.extrapolate,
                 f"must be one of {', '.join(EXTRAPOLATION)}")
+        require(self.interpolation in INTERPOLATION, "interpolation", self.interpolation,
+                f"must be one of {', '.join(INTERPOLATION)}")
 
     @classmethod
     def from_results(cls, results: list[BearingCoefficients], name: str = "") -> "SpeedTable":
@@ -95,14 +117,15 @@ class SpeedTable:
                    np.array([r.sommerfeld for r in results]), results[0].load, name, results[0].method)
 
     @classmethod
-    def from_rows(cls, rows, name: str = "", extrapolate: str = "error") -> "SpeedTable":
+    def from_rows(cls, rows, name: str = "", extrapolate: str = "error",
+                  interpolation: str = "linear") -> "SpeedTable":
         """From rows ``[speed, kyy, kyz, kzy, kzz, cyy, cyz, czy, czz]`` (rad/s, N/m, N·s/m), any order."""
         table = np.asarray(rows, dtype=float)
         if table.ndim != 2 or table.shape[1] != 9:
             raise InputError("coefficients", rows, "rows must be [speed, kyy, kyz, kzy, kzz, cyy, cyz, czy, czz]")
         table = table[np.argsort(table[:, 0])]
         return cls(table[:, 0], table[:, 1:5].reshape(-1, 2, 2), table[:, 5:9].reshape(-1, 2, 2), name=name,
-                   method="table", extrapolate=extrapolate)
+                   method="table", extrapolate=extrapolate, interpolation=interpolation)
 
     @classmethod
     def sampled(cls, bearing, speeds, extrapolate: str = "error") -> "SpeedTable":
@@ -124,23 +147,115 @@ class SpeedTable:
     @property
     def speed_range(self) -> tuple[float, float]:
         """Where :meth:`coefficients` answers: the tabulated range, or every speed (one speed, or held)."""
-        if self.speeds.size == 1 or self.extrapolate == "hold":
+        if self.speeds.size == 1 or self.extrapolate != "error":
             return 0.0, math.inf
         return self.table_range
 
+    @cached_property
+    def _flat(self) -> np.ndarray:
+        """(n, 8) rows [K (row-major), C (row-major)]."""
+        return np.column_stack([self.stiffness.reshape(-1, 4), self.damping.reshape(-1, 4)])
+
+    @cached_property
+    def _curve(self):
+        """SciPy's PCHIP through the rows, (n, 8) over speed (None: linear, or under 3 speeds)."""
+        if self.interpolation != "pchip" or self.speeds.size < 3:
+            return None
+        from scipy.interpolate import PchipInterpolator
+
+        return PchipInterpolator(self.speeds, self._flat, axis=0, extrapolate=False)
+
+    def _inside(self, speeds: np.ndarray) -> np.ndarray:
+        """(m, 8) interpolated rows at ``speeds`` within the table (clipped to it: held beyond)."""
+        speeds = np.clip(speeds, *self.table_range)
+        if self._curve is not None:
+            return self._curve(speeds)
+        return np.column_stack([np.interp(speeds, self.speeds, column) for column in self._flat.T])
+
+    @cached_property
+    def end_slopes(self) -> tuple[np.ndarray, np.ndarray]:
+        """(8,) d(row)/d(speed) at the first and last speed, s (``extrapolate = "linear"`` goes on with them):
+        PCHIP's derivative there, or the end interval's slope (zero for one speed)."""
+        if self.speeds.size == 1:
+            return np.zeros(8), np.zeros(8)
+        if self._curve is not None:
+            slope = self._curve.derivative()
+            return slope(self.speeds[0]), slope(self.speeds[-1])
+        s, v = self.speeds, self._flat
+        return (v[1] - v[0]) / (s[1] - s[0]), (v[-1] - v[-2]) / (s[-1] - s[-2])
+
+    def rows(self, speeds) -> np.ndarray:
+        """(m, 8) rows [K, C] (row-major) at ``speeds`` rad/s, extrapolated as the table says (no range check)."""
+        speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+        out = self._inside(speeds)
+        first, last = self.table_range
+        below, above = speeds <= first, speeds >= last
+        low, high = self.end_slopes if self.extrapolate == "linear" else (np.zeros(8), np.zeros(8))
+        out[below] = self._flat[0] + (speeds[below] - first)[:, None] * low
+        out[above] = self._flat[-1] + (speeds[above] - last)[:, None] * high
+        return out
+
+    @cached_property
+    def _breakpoints(self) -> tuple[np.ndarray, np.ndarray, float]:
+        """(speeds, (m, 8) rows, largest deviation) of the piecewise-linear form (module docstring)."""
+        if self._curve is None:
+            return self.speeds, self._flat, 0.0
+        flat = self._flat
+        k, c = np.max(np.abs(flat[:, :4])), np.max(np.abs(flat[:, 4:]))
+        scale = np.repeat([k if k > 0 else 1.0, c if c > 0 else 1.0], 4)
+        speeds, worst = [self.speeds[:1]], 0.0
+        for a, b in zip(self.speeds[:-1], self.speeds[1:]):
+            cuts = 2
+            while True:
+                grid = np.linspace(a, b, cuts + 1)
+                values = self._curve(grid)
+                middle = self._curve(0.5 * (grid[:-1] + grid[1:]))
+                error = float(np.max(np.abs(middle - 0.5 * (values[:-1] + values[1:])) / scale))
+                if error <= BREAKPOINT_TOLERANCE or cuts >= MAX_CUTS:
+                    break
+                cuts *= 2
+            worst = max(worst, error)
+            speeds.append(grid[1:])
+        speeds = np.concatenate(speeds)
+        values = self._curve(speeds)
+        values[[0, -1]] = flat[[0, -1]]
+        return speeds, values, worst
+
+    @property
+    def breakpoint_deviation(self) -> float:
+        """Largest |chord − curve| of :meth:`breakpoints` at the cuts' midpoints over the largest entry (0: linear)."""
+        return self._breakpoints[2]
+
     def breakpoints(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        return self.speeds.copy(), self.stiffness.copy(), self.damping.copy()
+        """(speeds (m,), K (m, 2, 2), C (m, 2, 2)) of the piecewise-linear form, held beyond its ends (module
+        docstring)."""
+        speeds, values, _ = self._breakpoints
+        return speeds.copy(), values[:, :4].reshape(-1, 2, 2).copy(), values[:, 4:].reshape(-1, 2, 2).copy()
+
+    def over(self, low: float, high: float) -> "SpeedTable":
+        """A linear table holding its ends whose rows are :meth:`breakpoints` plus a row at ``low`` and at ``high``
+        (rad/s) where they go past the table, at the coefficients there: the form a run-up kernel interpolates,
+        exact over [low, high] for every extrapolation this table answers (:class:`InputError` for one it does
+        not)."""
+        speeds, stiffness, damping = self.breakpoints()
+        rows = np.column_stack([speeds, stiffness.reshape(-1, 4), damping.reshape(-1, 4)])
+        extra = [w for w in (low, high) if (w < speeds[0] or w > speeds[-1])]
+        for w in extra:
+            k, c = self.coefficients(w)
+            rows = np.vstack([rows, [w, *k.ravel(), *c.ravel()]])
+        table = SpeedTable.from_rows(rows, self.name, "hold")
+        return replace(table, method=self.method)
 
     def coefficients(self, speed: float) -> tuple[np.ndarray, np.ndarray]:
-        """(K, C) at ``speed`` (rad/s), each entry interpolated linearly; :class:`InputError` outside the table
-        (unless held)."""
+        """(K, C) at ``speed`` (rad/s), each entry interpolated (linear or PCHIP); outside the table
+        :class:`InputError`, the end values held, or linearly extrapolated, as ``extrapolate`` says."""
         low, high = self.speed_range
         if not (math.isfinite(speed) and low <= speed <= high):
             first, last = self.table_range
             raise InputError("speed", speed, f"outside the speed range [{first:g}, {last:g}] rad/s of bearing "
-                             f"'{self.name or 'unnamed'}' (extrapolate = 'hold' holds the end values)")
-        flat = np.column_stack([self.stiffness.reshape(-1, 4), self.damping.reshape(-1, 4)])
-        values = np.array([np.interp(speed, self.speeds, column) for column in flat.T])
+                             f"'{self.name or 'unnamed'}' (extrapolate = 'hold' holds the end values, 'linear' "
+                             "extrapolates)")
+        values = self.rows([speed])[0]
         return values[:4].reshape(2, 2), values[4:].reshape(2, 2)
 
     def to_dict(self) -> list[dict]:

@@ -67,7 +67,7 @@ def run(args) -> int:
     if args.figure:
         write_campbell_figure(result, args.figure, shown, f"Campbell diagram: {spec.source['model'].get('name', '')}"
                               f" ({args.model})", operating_range(args, spec))
-    emit(args, result.to_dict(), result.to_xarray(), spec, human, result.parameters)
+    emit(args, result.to_dict(), result.to_xarray, spec, human, result.parameters)
     return 0
 
 

@@ -70,11 +70,12 @@ def check_outputs(args) -> None:
 
 def emit(args, summary: dict, dataset, spec, human: str, parameters: dict) -> None:
     """Print JSON or a human summary, and write NetCDF (with the result's ``parameters`` and the model file as
-    provenance) when asked."""
+    provenance) when asked; ``dataset`` may be a function making it, called only then (importing xarray and
+    building the Dataset was 1 s of a 4 s ``campbell``)."""
     from ..io.results import dumps, with_provenance, write_netcdf
 
     if args.out:
-        write_netcdf(with_provenance(dataset, parameters, spec.source), args.out)
+        write_netcdf(with_provenance(dataset() if callable(dataset) else dataset, parameters, spec.source), args.out)
     if args.json:
         print(dumps(summary))
     else:
@@ -85,18 +86,12 @@ def emit(args, summary: dict, dataset, spec, human: str, parameters: dict) -> No
 
 @contextmanager
 def progress_bar(description: str, enabled: bool = True):
-    """A rich progress bar on stderr; yields a callback taking the fraction done."""
-    if not enabled:
-        yield None
-        return
-    from rich.console import Console
-    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+    """A progress display on stderr, shown only when stderr is a terminal (:mod:`.progress`): yields a callback
+    taking the fraction done of the current stage (its ``stage(name)`` begins the next), or None."""
+    from .progress import progress_bar as display
 
-    columns = (TextColumn("{task.description}"), BarColumn(), TextColumn("{task.percentage:>5.1f}%"),
-               TimeElapsedColumn(), TimeRemainingColumn())
-    with Progress(*columns, console=Console(stderr=True), transient=False) as bar:
-        task = bar.add_task(description, total=1.0)
-        yield lambda fraction: bar.update(task, completed=fraction)
+    with display(description, enabled) as line:
+        yield line
 
 
 def distinct_peaks(peaks: list[dict], window: float = 0.2) -> list[dict]:

@@ -138,12 +138,14 @@ def run(args) -> int:
     basis = None
     if args.modes is None and problem.n_modes is not None:  # doubling until the target's decay rate changes < 1 %
         probe = at_depth(spec.excitation, args.eps_max, 0.5 * (low + high))
-        basis = choose_basis_size(system, probe, problem.mode, args.basis, start=problem.n_modes)
+        with progress_bar("design: basis size (doubling the modes)", not args.no_progress):
+            basis = choose_basis_size(system, probe, problem.mode, args.basis, start=problem.n_modes)
         problem = replace(problem, n_modes=basis["modes"])
         stderr(f"basis: {problem.n_modes} {args.basis} modes (doubling: " + ", ".join(
             f"{row['modes']}: {row['decay_rate_per_s']:.4g} 1/s" for row in basis["history"]) + ")")
     n_modes, mode = problem.n_modes, problem.mode
-    output = args.output or largest_peak_dof(spec.model, omega, spec.runup)
+    with progress_bar("design: output (steady response near the speed)", not (args.no_progress or args.output)):
+        output = args.output or largest_peak_dof(spec.model, omega, spec.runup)
     if args.output is None:
         stderr(f"output: {output}, the largest steady response peak within ±{CRITICAL_WINDOW:.0%} of the design "
                "speed (--output to change)")
@@ -157,14 +159,17 @@ def run(args) -> int:
                              args.stability_speeds, args.allow_operating_increase, args.objective, args.candidates,
                              {"kind": args.basis if n_modes is not None else "full", "modes": n_modes,
                               "converged": basis["converged"] if basis else n_modes is None}, args.basis)
-    with progress_bar("verification run-ups (unmodulated, design point)", not args.no_progress) as bar:
-        design = recommend(problem, constraints, n_omega, n_eps, progress=bar, whole_range=whole_range)
+    with progress_bar("design", not args.no_progress) as bar:  # each stage of recommend() on a line of its own
+        design = recommend(problem, constraints, n_omega, n_eps, progress=bar, whole_range=whole_range,
+                           stage=bar.stage if bar else None)
     design_map = design.pop("map")
     column = int(np.argmin(np.abs(design_map.eps - design["eps"])))
     design["flat_objective"] = flat_objective(design_map.values["decay_rate"][:, column],
                                               int(np.argmin(np.abs(design_map.omega_ex - design["omega_ex_rad_s"]))))
     design["runup_confirms_harmonic_balance"] = runup_agreement(design, spec.runup.acceleration)
-    scan = anti_resonance(replace(problem, excitation=at_depth(spec.excitation, design["eps"])), design_map.omega_ex)
+    with progress_bar("design: anti-resonance scan at the chosen ε", not args.no_progress):
+        scan = anti_resonance(replace(problem, excitation=at_depth(spec.excitation, design["eps"])),
+                              design_map.omega_ex)
     design["anti_resonance"] = {k: v for k, v in scan.items() if k != "scan"}
     design["speed_rad_s"] = omega
     target = "least-damped" if mode is None else f"mode {mode}"
@@ -192,7 +197,7 @@ def run(args) -> int:
         f" {scan['averaging']['omega_ex_rad_s']:.2f} rad/s" if rule else "  no difference-type rule frequency",
         *check_lines(design),
     ]
-    emit(args, design, design_map.to_xarray(), spec, "\n".join(lines), system.parameters)
+    emit(args, design, design_map.to_xarray, spec, "\n".join(lines), system.parameters)
     if args.json:  # the verdict in words too: JSON on stdout, the human summary on stderr
         stderr("\n".join(lines))
     return 0 if f["stable"] and r["stable"] and design["constraints_met"] else 1

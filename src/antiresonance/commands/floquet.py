@@ -241,5 +241,5 @@ def report(args, spec, problem, result, summary: dict, lines: list, stable_words
                                         f"ε = {m.eps}: {spec.source['model'].get('name', '')} ({args.model})")
         write_figure(figure, args.figure)
         plt.close(figure)
-    emit(args, summary, result.to_xarray(), spec, "\n".join(lines), result.parameters)
+    emit(args, summary, result.to_xarray, spec, "\n".join(lines), result.parameters)
     return 0 if result.stable else 1

@@ -54,7 +54,7 @@ def run(args) -> int:
     if args.figure:
         write_modes_figure(result, spec, args.figure, f"mode shapes: {spec.source['model'].get('name', '')} "
                                                       f"({args.model})")
-    emit(args, summary, result.to_xarray(), spec, "\n".join(lines), result.parameters)
+    emit(args, summary, result.to_xarray, spec, "\n".join(lines), result.parameters)
     return 0
 
 

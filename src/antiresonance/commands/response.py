@@ -84,7 +84,8 @@ def run(args) -> int:
     operating = operating_range(args, spec)
     probes = probes_of(args, spec)
     result, diagram, api, stability = assess(spec, speeds, operating, probes)
-    summary, dataset = result.to_dict(), result.to_xarray()
+    summary = result.to_dict()
+    dataset = result.to_xarray() if args.out else None  # xarray only for the NetCDF file (0.6 s to import)
     summary["stable"] = stability.stable
     summary["api684"] = api
     summary["operating_range_rad_s"] = list(operating) if operating else None
@@ -98,13 +99,15 @@ def run(args) -> int:
         human += "\nAPI 684: no operating range ([operating] in the model file or --operating-range)"
     human += f"\n{stability.message()}\nstable: {stability.stable}"
     if spec.excitation.active:  # the time-periodic system: harmonic balance with its sidebands
-        import xarray as xr
-
         from ..analysis.periodic.harmonic_balance import harmonic_balance
 
         balance = harmonic_balance(spec.model, spec.excitation, speeds)
         summary["harmonic_balance"] = balance.to_dict()
-        dataset = xr.merge([dataset, balance.to_xarray()], compat="override", join="exact", combine_attrs="override")
+        if args.out:
+            import xarray as xr
+
+            dataset = xr.merge([dataset, balance.to_xarray()], compat="override", join="exact",
+                               combine_attrs="override")
         human += (f"\n\nwith the excitation (harmonic balance, H = {balance.convergence['harmonics']}, "
                   f"{balance.status}): time-domain maximum\n" + peak_table(balance.peaks))
         if not stability.parametric.stable:  # a steady periodic response that the growing motion never reaches

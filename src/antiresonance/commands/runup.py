@@ -72,7 +72,7 @@ def run(args) -> int:
 
         write_runup_figure(result, args.figure, f"run-up: {spec.source['model'].get('name', '')} ({args.model})",
                            unit(args, spec))
-    emit(args, summary, result.to_xarray(), spec, "\n".join(lines), result.parameters)
+    emit(args, summary, result.to_xarray, spec, "\n".join(lines), result.parameters)
     return 0 if stable else 1
 
 

@@ -31,7 +31,7 @@ def run(args) -> int:
     if args.figure:
         write_stability_figure(result, args.figure, unit(args, spec),
                                f"stability: {spec.source['model'].get('name', '')} ({args.model})")
-    emit(args, result.to_dict(), result.to_xarray(), spec, result.message(), result.parameters)
+    emit(args, result.to_dict(), result.to_xarray, spec, result.message(), result.parameters)
     return 1 if result.verdict == "unstable" else 0
 
 

@@ -29,7 +29,11 @@ def run(args) -> int:
         lines.append(f"{row['name']:<{width}}{row['station'] or '-':<16}{row['reaction_N'][0]:>14.1f}"
                      f"{row['reaction_N'][1]:>14.1f}{row['load_N'][0]:>12.1f}"
                      + (f"  (each of {row['count']:g})" if row["count"] != 1 else ""))
+    seals = getattr(spec.model, "seals", ())
+    if seals:
+        lines.append("seals (no support, no weight; left out): "
+                     + ", ".join(f"{seal.name} at {seal.station}" for seal in seals))
     lines.append(f"{'station':<16}{'deflection y µm':>16}")
     lines += [f"{d['station']:<16}{d['y_m'] * 1e6:>16.3f}" for d in result.deflection]
-    emit(args, result.to_dict(), result.to_xarray(), spec, "\n".join(lines), spec.model.system(0.0).parameters)
+    emit(args, result.to_dict(), result.to_xarray, spec, "\n".join(lines), spec.model.system(0.0).parameters)
     return 0

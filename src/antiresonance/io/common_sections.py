@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from ..analysis.transient.runup import RunUp
+from ..analysis.transient.stepper import RunUp
 from ..bearings.excitation import WAVEFORMS, Excitation
 from ..errors import InputError
 from ..solvers.step_rule import StepControl

@@ -20,9 +20,10 @@ D = 4 √(ρI/ρA) when that has no bore), then ρ = ρA/A, E = EI/I, the stiffe
 (κ = 1 and ν from G = κGA/A when that exceeds 1).
 
 **Seals** (``SealElement``: labyrinth, hole-pattern) are speed-dependent linear elements like bearings: each is
-written as a ``[[bearing]]`` named ``"seal <tag>"`` at its station (the model-file schema has no ``[[seal]]``
-yet), and listed in the converted file's header.  A bearing and a seal (or two of either) at one node are
-written as one ``[[bearing]]``, their tables summed on the union of their speeds.
+written as a ``[[seal]]`` named by its tag at its station (beside a bearing there or not), with its added mass
+``mxx`` … ``myy`` as the seal's constant ``mass`` (mapped as K below) where it does not change with speed, and
+listed in the converted file's header.  Two bearings (or two seals) at one node are written as one table, their
+tables summed on the union of their speeds (*Tables*).
 
 Frames: ROSS has x horizontal, y vertical, z along the shaft; here y is vertical, z horizontal and x along
 the shaft, with ROSS's x = −z (a proper rotation, so the sense of rotation and the gyroscopic moments agree).
@@ -35,12 +36,13 @@ A bearing's coefficients therefore map as
 (likewise C), the mapping of ``tests/validation/test_bearing_ross.py``.
 
 **Tables.**  ROSS 3.x interpolates a table of three or more speeds with PCHIP (``interpolation = "pchip"``,
-SciPy's ``PchipInterpolator``) and extrapolates linearly from the end slopes; a ``shaft_line`` table is linear
-with its end values held.  So a PCHIP table is resampled: each interval between ROSS's speeds is cut in 2, 4, …,
-64 until the linear interpolant is within :data:`PCHIP_TOLERANCE` of the PCHIP curve at every cut's midpoint
-(relative to the table's largest stiffness or damping entry); and where the run's speed range [speed_start,
-speed_end] goes past a table, a row with ROSS's linear extrapolation is added at the range's end.  Beyond the
-run's range the end values are held (ROSS: linear).  What was done is stated in the converted file's header and
+SciPy's ``PchipInterpolator``) and extrapolates linearly from the end slopes; a converted table does the same
+(``interpolation = "pchip"``, ``extrapolate = "linear"``: :class:`~antiresonance.bearings.speed_table.SpeedTable`),
+on ROSS's own rows.  Only two tables summed at one node cannot be: each is resampled (each interval between
+ROSS's speeds cut in 2, 4, …, 64 until the linear interpolant is within :data:`PCHIP_TOLERANCE` of the PCHIP
+curve at every cut's midpoint, relative to the table's largest stiffness or damping entry), a row with ROSS's
+linear extrapolation added where the run's speed range [speed_start, speed_end] goes past it, and the sum is
+linear, its end values held beyond the run's range.  What was done is stated in the converted file's header and
 in ``convert --json`` (:attr:`Conversion.tables`).  A ROSS 3.x ``frequency`` axis (the whirl frequency) is read
 synchronously, frequency = speed, as ROSS's ``run_modal`` and ``run_critical_speed`` evaluate it by default; a
 2-D (speed, frequency) table is refused.  A ROSS 2.3 file does not record its interpolation: its tables are
@@ -64,7 +66,7 @@ from __future__ import annotations
 
 import math
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -81,6 +83,9 @@ HOLD = "hold"  # a converted speed table holds its end values outside its speeds
 PCHIP_TOLERANCE = 1e-4  # resampled PCHIP tables: linear interpolant within this fraction of the largest entry
 PCHIP_MAX_CUTS = 64  # at most this many sub-intervals per interval of ROSS's table
 ROSS23_INTERPOLATION = "linear"  # ROSS 2.3 files carry no interpolation key
+# segments per ROSS element: the fewest (a power of two) at which the compressor's 10 lowest modes move by less than
+# 0.05 % when doubled (tests/validation/test_ross_convert.py: 0.017 % at 4 → 8, 0.070 % at 2 → 4; order 2)
+DEFAULT_DIVISIONS = 4
 DAMPING_KEYS = ("alpha", "beta", "default_damping_ratio", "modal_damping_ratio")
 COSMETIC = {"tag", "color", "scale_factor"}  # no physics: not converted, not a loss
 # keys converted (or checked) per element type; any other key is a loss unless at a value that changes nothing
@@ -98,6 +103,7 @@ NEUTRAL = {  # keys whose value here changes nothing in the lateral model
 }
 NEUTRAL["SealElement"] = NEUTRAL["BearingElement"]
 MATERIAL_KEYS = {"rho", "E", "G_s"}
+SEAL_MASS = ("mxx", "mxy", "myx", "myy")  # converted for a seal when constant over speed
 AXIAL = {"kzz", "czz", "mzz"}
 
 
@@ -108,8 +114,8 @@ class Conversion:
     model : the ``shaft_line`` model-file data (a dict, as ``tomli_w`` writes it)
     lost : ``"<element>.<key> = <value>: <why>"`` for each ROSS field not converted (empty: nothing lost)
     tables : what the converted speed tables do against ROSS's (``interpolation``, ``extrapolation``,
-        ``axis``, ``resampled_max_deviation``), for the file's header and ``--json``
-    seals : (name, station) of each ROSS ``SealElement``, converted as a ``[[bearing]]``
+        ``axis``, ``resampled_max_deviation``, ``summed``), for the file's header and ``--json``
+    seals : (name, station) of each ROSS ``SealElement``, converted as a ``[[seal]]``
     sleeves : number of nodes whose parallel shaft elements were combined into one tube
     """
 
@@ -178,15 +184,30 @@ def _losses(data: dict) -> list[str]:
             neutral = NEUTRAL.get(kind, {})
             if key in neutral and _is_neutral(value, neutral[key]):
                 continue
+            if kind == "SealElement" and key in SEAL_MASS and _constant(value) is not None:
+                continue  # converted: the seal's constant mass
             why = ("axial coefficient (the model has lateral dofs only)" if key in AXIAL else
-                   "added mass of a bearing or seal is not supported" if key.startswith("m") and len(key) == 3 else
-                   "not converted")
+                   "added mass of a bearing is not supported (a seal's is)" if key in SEAL_MASS and
+                   kind == "BearingElement" else
+                   "a seal's added mass must not change with speed (a constant one is converted)" if key in SEAL_MASS
+                   else "not converted")
             lost.append(f"{name}.{key} = {_short(value)}: {why}")
         material = table.get("material") if kind == "ShaftElement" else None
         if isinstance(material, dict):
             lost += [f"{name}.material.{key} = {_short(value)}: not converted"
                      for key, value in material.items() if key not in MATERIAL_KEYS | {"name", "color"}]
     return lost
+
+
+def _constant(value) -> float | None:
+    """The one value of a number or a list of equal finite numbers, else None."""
+    try:
+        values = np.atleast_1d(np.asarray(value, dtype=float))
+    except (TypeError, ValueError):
+        return None
+    if values.ndim != 1 or values.size == 0 or not np.all(np.isfinite(values)) or np.any(values != values[0]):
+        return None
+    return float(values[0])
 
 
 def _short(value) -> str:
@@ -318,6 +339,7 @@ class _Table:
     interpolation: str  # "constant", "linear" or "pchip"
     deviation: float = 0.0  # resampling: max |linear − PCHIP| / largest entry
     extended: tuple = ()  # speeds added by ROSS's linear extrapolation
+    mass: tuple = ()  # a seal's constant added mass in our frame, [[m_yy, m_yz], [m_zy, m_zz]] (empty: none)
 
 
 def _linear_element(name: str, table: dict, n_nodes: int, version: str) -> _Table:
@@ -355,8 +377,11 @@ def _linear_element(name: str, table: dict, n_nodes: int, version: str) -> _Tabl
     if interpolation not in ("pchip", "linear"):
         raise InputError(f"{name}.interpolation", interpolation, "must be 'pchip' or 'linear'")
     interpolation = "constant" if count == 1 else "linear" if count == 2 else interpolation
-    return _Table(str(table.get("tag", name)), node, speeds, ours, _kind(name) == "SealElement", axis,
-                  interpolation)
+    seal = _kind(name) == "SealElement"
+    m = {key: _constant(table.get(key, 0.0)) for key in SEAL_MASS} if seal else {}
+    mass = ((m["myy"], 0.0 - m["myx"]), (0.0 - m["mxy"], m["mxx"])) if seal and None not in m.values() else ()
+    mass = mass if any(v != 0.0 for row in mass for v in row) else ()  # a speed-dependent one is a loss
+    return _Table(str(table.get("tag", name)), node, speeds, ours, seal, axis, interpolation, mass=mass)
 
 
 def _pchip(table: _Table):
@@ -393,7 +418,7 @@ def _resample(table: _Table, tolerance: float) -> _Table:
     speeds = np.concatenate(speeds)
     values = curve(speeds)
     values[[0, -1]] = table.values[[0, -1]]
-    return _Table(table.name, table.node, speeds, values, table.seal, table.axis, table.interpolation, worst)
+    return replace(table, speeds=speeds, values=values, deviation=worst)
 
 
 def _end_slopes(table: _Table) -> tuple[np.ndarray, np.ndarray]:
@@ -422,28 +447,33 @@ def _extend(table: _Table, slopes: tuple, low: float, high: float) -> _Table:
         speeds.append([high])
         values.append([table.values[-1] + (high - table.speeds[-1]) * slopes[1]])
         added.append(high)
-    return _Table(table.name, table.node, np.concatenate(speeds), np.concatenate(values), table.seal, table.axis,
-                  table.interpolation, table.deviation, tuple(added))
+    return replace(table, speeds=np.concatenate(speeds), values=np.concatenate(values), extended=tuple(added))
 
 
-def _label(table: _Table) -> str:
-    return (table.name if table.name.lower().startswith("seal") else f"seal {table.name}") if table.seal \
-        else table.name
-
-
-def _bearing_rows(tables: list[_Table]) -> dict:
-    """One ``[[bearing]]`` of the elements at one node: a lone table as it is, several summed on the union of
-    their speeds (each holding its end values outside its own speeds, as a written table does)."""
-    name = " + ".join(_label(table) for table in tables)
+def _element_rows(tables: list[_Table], tolerance: float, end: float) -> dict:
+    """One ``[[bearing]]`` (or ``[[seal]]``) of the elements of one kind at one node: a lone table on ROSS's own
+    rows with ROSS's interpolation and linear extrapolation; several summed on the union of their resampled
+    speeds, each carried to the run's range [0, ``end``] and the sum held beyond (module docstring, *Tables*); a
+    seal's constant added mass (summed)."""
+    out = {"station": f"node{tables[0].node}", "name": " + ".join(table.name for table in tables)}
     if len(tables) == 1:
         speeds, values = tables[0].speeds, tables[0].values
+        extrapolate = "linear"
+        if tables[0].interpolation == "pchip":
+            out["interpolation"] = "pchip"
     else:
+        tables = [_extend(_resample(table, tolerance), _end_slopes(table), 0.0, end) for table in tables]
         speeds = np.unique(np.concatenate([table.speeds for table in tables]))
         values = sum(np.column_stack([np.interp(speeds, table.speeds, table.values[:, j]) for j in range(8)])
                      for table in tables)
-    rows = [[float(speed)] + [float(v) for v in row] for speed, row in zip(speeds, values)]
-    out = {"station": f"node{tables[0].node}", "name": name, "coefficients": rows}
-    return {**out, "extrapolate": HOLD} if len(rows) > 1 else out
+        extrapolate = HOLD
+    out["coefficients"] = [[float(speed)] + [float(v) for v in row] for speed, row in zip(speeds, values)]
+    if len(speeds) > 1:
+        out["extrapolate"] = extrapolate
+    masses = [np.array(table.mass, dtype=float) for table in tables if table.mass]
+    if masses:
+        out["mass"] = sum(masses).tolist()
+    return out
 
 
 def _no_proportional_damping(data: dict) -> None:
@@ -462,15 +492,15 @@ def _no_proportional_damping(data: dict) -> None:
                                                        "converted: must be 0 (add the damping to the bearings)")
 
 
-def convert(data: dict, divisions: int = 4, speed_end: float | None = None, acceleration: float = 10.0,
-            tolerance: float = PCHIP_TOLERANCE) -> Conversion:
+def convert(data: dict, divisions: int = DEFAULT_DIVISIONS, speed_end: float | None = None,
+            acceleration: float = 10.0, tolerance: float = PCHIP_TOLERANCE) -> Conversion:
     """The ``shaft_line`` model-file data of a parsed ROSS rotor file, and what was not carried over (module
     docstring).
 
     ``divisions``: uniform segments per ROSS element (the lumped model converges as 1/N², ROSS's consistent
     elements faster).  ``speed_end`` (rad/s; default the highest bearing or seal table speed, or 1000) and
     ``acceleration`` (rad/s²) fill the ``[runup]`` section, which ROSS files do not have.  ``tolerance``: of the
-    resampled PCHIP tables."""
+    resampled PCHIP tables (of two tables summed at one node)."""
     if not isinstance(divisions, int) or not 1 <= divisions <= 1000:
         raise InputError("divisions", divisions, "must be an integer in [1, 1000]")
     unknown = sorted(name for name, table in data.items()
@@ -496,44 +526,48 @@ def convert(data: dict, divisions: int = 4, speed_end: float | None = None, acce
     table_speeds = [speed for table in tables for speed in table.speeds]
     end = speed_end if speed_end is not None else (max(table_speeds) if max(table_speeds, default=0.0) > 0
                                                    else 1000.0)
-    tables = [_extend(_resample(table, tolerance), _end_slopes(table), 0.0, float(end)) for table in tables]
     out = {"model": {"type": "shaft_line", "name": f"converted from ROSS {data['ross_version']}"},
            "rotor": {"start": "node0", "shear_deformation": shear, "gyroscopic": _one_flag(shafts, "gyroscopic")},
            "runup": {"speed_start": 0.0, "speed_end": float(end), "acceleration": float(acceleration)},
            "segment": segments}
-    by_node: dict[int, list[_Table]] = {}
+    groups: dict[tuple[bool, int], list[_Table]] = {}
     for table in tables:
-        by_node.setdefault(table.node, []).append(table)
-    bearings = [_bearing_rows(by_node[node]) for node in sorted(by_node)]
-    for key, rows in (("added_mass", added), ("bearing", bearings)):
-        if rows:
-            out[key] = rows
-    return Conversion(out, _losses(data), _table_summary(tables, tolerance, float(end)),
-                      [(_label(table), f"node{table.node}") for table in tables if table.seal], sleeves)
+        groups.setdefault((table.seal, table.node), []).append(table)
+    rows = {kind: [_element_rows(groups[key], tolerance, float(end)) for key in sorted(groups) if key[0] == seal]
+            for kind, seal in (("bearing", False), ("seal", True))}
+    for key, items in (("added_mass", added), ("bearing", rows["bearing"]), ("seal", rows["seal"])):
+        if items:
+            out[key] = items
+    summed = [group for group in groups.values() if len(group) > 1]
+    return Conversion(out, _losses(data), _table_summary(tables, summed, tolerance, float(end)),
+                      [(table.name, f"node{table.node}") for table in tables if table.seal], sleeves)
 
 
-def _table_summary(tables: list[_Table], tolerance: float, end: float) -> dict:
+def _table_summary(tables: list[_Table], summed: list[list[_Table]], tolerance: float, end: float) -> dict:
     """What the converted tables do against ROSS's (module docstring, *Tables*)."""
     if not any(table.speeds.size > 1 for table in tables):
         return {}
     methods = sorted({table.interpolation for table in tables})
     axes = sorted({table.axis for table in tables if table.axis})
-    pchip = [table for table in tables if table.interpolation == "pchip"]
+    resampled = [_resample(table, tolerance) for group in summed for table in group]
     out = {"ross_interpolation": ", ".join(methods),
-           "interpolation": ("linear between ROSS's PCHIP resampled (each interval cut in up to "
-                             f"{PCHIP_MAX_CUTS}, to within {tolerance:g} of the largest entry)") if pchip
-           else "linear, as ROSS's",
-           "resampled_max_deviation": max((table.deviation for table in pchip), default=0.0),
+           "interpolation": "ROSS's, on ROSS's rows (interpolation = \"pchip\" where ROSS's is PCHIP)",
+           "resampled_max_deviation": max((table.deviation for table in resampled), default=0.0),
            "ross_extrapolation": "linear from the end slopes",
-           "extrapolation": f"ROSS's linear extrapolation carried to the run's range [0, {end:g}] rad/s (a row "
-                            "added at its end where a table stops short); beyond it the end values are held",
-           "axis": ", ".join(axes)}
+           "extrapolation": "ROSS's, linear from the end slopes (extrapolate = \"linear\")",
+           "axis": ", ".join(axes), "summed": [" + ".join(table.name for table in group) for group in summed]}
+    if summed:
+        out["interpolation"] += (f"; the tables summed at one node ({', '.join(out['summed'])}) linear between "
+                                 f"ROSS's PCHIP resampled (each interval cut in up to {PCHIP_MAX_CUTS}, to within "
+                                 f"{tolerance:g} of the largest entry)")
+        out["extrapolation"] += (f"; the summed tables carry it to the run's range [0, {end:g}] rad/s and hold "
+                                 "their end values beyond")
     if "frequency" in axes:
         out["axis"] += " (a frequency table is read synchronously, frequency = speed)"
     return out
 
 
-def shaft_line_data(data: dict, divisions: int = 4, speed_end: float | None = None,
+def shaft_line_data(data: dict, divisions: int = DEFAULT_DIVISIONS, speed_end: float | None = None,
                     acceleration: float = 10.0, allow_loss: bool = False) -> dict:
     """The ``shaft_line`` model-file data of :func:`convert`, refusing a loss (a ROSS field not converted) with an
     :class:`InputError` naming the first field and counting the rest, unless ``allow_loss``."""
@@ -579,4 +613,20 @@ def to_ross(line: ShaftLine):
         else:
             values = {key: v.tolist() for key, v in values.items()} | {"frequency": bearing.speeds.tolist()}
         bearings.append(rs.BearingElement(n=line.index(bearing.station), **values))
+    for seal in line.seals:
+        values = _ross_coefficients(seal.table())
+        m = seal.mass
+        if np.any(m != 0):
+            values |= {"mxx": float(m[1, 1]), "myy": float(m[0, 0]), "mxy": -float(m[1, 0]), "myx": -float(m[0, 1])}
+        bearings.append(rs.SealElement(n=line.index(seal.station), **values))
     return rs.Rotor(shaft, disks, bearings)
+
+
+def _ross_coefficients(rows: np.ndarray) -> dict:
+    """ROSS's ``kxx`` … ``cyy`` (and ``frequency``) of (n, 9) rows [speed, K, C] in our frame (module docstring)."""
+    k, c = rows[:, 1:5].reshape(-1, 2, 2), rows[:, 5:9].reshape(-1, 2, 2)
+    values = {"kxx": k[:, 1, 1], "kyy": k[:, 0, 0], "kxy": -k[:, 1, 0], "kyx": -k[:, 0, 1],
+              "cxx": c[:, 1, 1], "cyy": c[:, 0, 0], "cxy": -c[:, 1, 0], "cyx": -c[:, 0, 1]}
+    if rows.shape[0] == 1:
+        return {key: float(v[0]) for key, v in values.items()}
+    return {key: v.tolist() for key, v in values.items()} | {"frequency": rows[:, 0].tolist()}

@@ -12,7 +12,9 @@ Each ``[[bearing]]`` is exactly one of
     [[bearing]]                         # a table file, as `antiresonance bearing --out` writes it
     station = "bearing1"
     table = "bearing1.nc"               # or .csv; relative to the model file
-    extrapolate = "hold"                # outside the table's speeds: "error" (default) or hold the end values
+    extrapolate = "hold"                # outside the table's speeds: "error" (default), "hold" the end values,
+                                        # or "linear" (on with the end slopes)
+    interpolation = "pchip"             # between its speeds: "linear" (default) or "pchip" (shape-preserving cubic)
 
     [[bearing]]                         # inline rows [Ω rad/s, kyy, kyz, kzy, kzz, cyy, cyz, czy, czz]
     station = "bearing1"
@@ -36,6 +38,22 @@ names the bearing and both ranges, when that analysis asks (not when the file is
 ``[bearing.excitation]`` is this bearing's own pad motion: the keys of ``[excitation]``, those not given taken
 from the model's ``[excitation]`` (so ``eps = 0.0`` holds one bearing still).  Every moving bearing moves at the
 same Ω_ex.
+
+A ``[[seal]]`` (labyrinth, hole-pattern, damper seal; ROSS's ``SealElement``) is a speed table of K and C at a
+station, beside a bearing there or not, with an optional constant added mass; it is not modulated, not a
+support, and has no film:
+
+.. code-block:: toml
+
+    [[seal]]
+    station = "eye1"
+    name = "impeller eye seal"
+    coefficients = [[418.9, 2.1e5, 4.4e5, -4.4e5, 2.1e5, 845.0, 42.0, -42.0, 845.0], …]  # as a bearing's
+    interpolation = "pchip"             # as a bearing's (default linear)
+    extrapolate = "linear"              # as a bearing's (default error)
+    mass = [[0.5, 0.0], [0.0, 0.5]]     # kg, [[m_yy, m_yz], [m_zy, m_zz]] (default 0)
+
+(or ``stiffness`` and ``damping``, constant, or ``table``, a table file, as a bearing's).
 """
 
 from __future__ import annotations
@@ -48,7 +66,7 @@ import numpy as np
 from ..bearings.frames import load_vector
 from ..bearings.linear import LinearBearing
 from ..bearings.reynolds import Grid
-from ..bearings.speed_table import EXTRAPOLATION, SpeedTable
+from ..bearings.speed_table import EXTRAPOLATION, INTERPOLATION, SpeedTable
 from ..errors import InputError
 from . import bearing_file
 from .bearing_cache import cached_table
@@ -82,8 +100,10 @@ BEARING = {
     "clearance": Key("number", "radial (set) clearance: a run-up stops when the orbit here passes it (default: "
                                "a geometry's own clearance, else none)", unit="m", plausible=(1e-6, 1e-2),
                      bounds="> 0"),
-    "extrapolate": Key("string", "outside a table's speeds: an error, or hold the end values (default error; "
-                                 "hold for a geometry)", choices=EXTRAPOLATION),
+    "extrapolate": Key("string", "outside a table's speeds: an error, hold the end values, or linear (on with the "
+                                 "end slopes) (default error; hold for a geometry)", choices=EXTRAPOLATION),
+    "interpolation": Key("string", "between a table's speeds: linear, or pchip (shape-preserving piecewise-cubic "
+                                   "Hermite, as ROSS 3.x) (default linear)", choices=INTERPOLATION),
     "excitation": Key("section", "this bearing's own pad motion; every moving bearing moves at the same Ω_ex",
                       keys=EXCITATION, defaults_from="excitation"),
     "film": Key("string", "bearing file (geometry, grid) of the Reynolds film for runup --film nonlinear, e.g. the "
@@ -93,6 +113,11 @@ BEARING = {
                          0.0, unit="m", plausible=(0.0, 1e-2), bounds="≥ 0"),
     "pad_phases_deg": Key("list", "one phase per pad of the film, degrees (default: all 0)", []),
 }
+SEAL = {key: BEARING[key] for key in ("station", "coefficients", "stiffness", "damping", "table", "extrapolate",
+                                      "interpolation")}
+SEAL["name"] = Key("string", "seal name (default 'seal at <station>')", "")
+SEAL_SOURCES = ("coefficients", "stiffness", "table")
+SEAL["mass"] = Key("matrix", "constant added (fluid) mass [[m_yy, m_yz], [m_zy, m_zz]] (m_yy, m_zz ≥ 0)", unit="kg")
 GEOMETRY_ONLY = ("load", "speeds", "grid")
 LOW_SPEED_FRACTION = 1 / 200  # default first speed of a geometry's table on a run from rest, × its last speed
 
@@ -165,19 +190,23 @@ def _source(item: dict, values: dict, path: str, base: Path, run: tuple[float, f
         if values["stiffness"] is None or values["damping"] is None:
             missing = "damping" if values["damping"] is None else "stiffness"
             raise InputError(f"{path}.{missing}", None, "required: " + BEARING[missing].help)
-        if values["extrapolate"] is not None:
-            raise InputError(f"{path}.extrapolate", values["extrapolate"], "a constant bearing holds at every speed")
+        for key in ("extrapolate", "interpolation"):
+            if values[key] is not None:
+                raise InputError(f"{path}.{key}", values[key], "a constant bearing is the same at every speed")
         return source, LinearBearing(np.array(values["stiffness"]), np.array(values["damping"]), name), \
             values["clearance"]
     if source == "coefficients":
         return source, under(path, SpeedTable.from_rows, rows=values["coefficients"], name=name,
-                             extrapolate=values["extrapolate"] or "error"), values["clearance"]
+                             extrapolate=values["extrapolate"] or "error",
+                             interpolation=values["interpolation"] or "linear"), values["clearance"]
     clearance = values["clearance"]
     if source == "table":
         table = read_bearing_table(base / values["table"], values["extrapolate"] or "error", f"{path}.table")
     else:
         table, own = _geometry(item, values, path, base, run, allow_large, static_loads)
         clearance = own if clearance is None else clearance
+    if values["interpolation"] is not None:
+        table = replace(table, interpolation=values["interpolation"])
     return source, table if table.name and not values["name"] else replace(table, name=name), clearance
 
 
@@ -226,4 +255,31 @@ def station_films(data: dict, base: Path) -> tuple:
         out.append(under(f"bearing[{k}]", bearing_file.film_source, path=base / given, key=f"bearing[{k}].film",
                          overrides=tuple(values["film_set"] or ()), pad_amplitude=values["pad_amplitude"],
                          pad_phases_deg=tuple(float(p) for p in values["pad_phases_deg"])))
+    return tuple(out)
+
+
+def station_seals(data: dict, base: Path) -> tuple:
+    """The :class:`~antiresonance.models.shaft_line.StationSeal` of each ``[[seal]]`` of ``data`` (files relative
+    to ``base``): exactly one of ``coefficients``, ``stiffness`` + ``damping`` or ``table``, as a bearing's; one
+    per station (a second is refused naming its ``station`` key)."""
+    from ..models.shaft_line import StationSeal
+
+    out, first = [], {}
+    for k, item in enumerate(data.get("seal") or []):
+        path = f"seal[{k}]"
+        values = check_section(item, SEAL, path)
+        station = values["station"]
+        if station in first:
+            raise InputError(f"{path}.station", station, f"seal[{first[station]}] is at this station already: one "
+                                                         "[[seal]] per station (give their summed coefficients in one)")
+        first[station] = k
+        sources = [key for key in SEAL_SOURCES if key in item or (key == "stiffness" and "damping" in item)]
+        if len(sources) != 1:
+            key = sources[1] if len(sources) > 1 else "coefficients"
+            raise InputError(f"{path}.{key}", item.get(key), "give exactly one of: coefficients (inline rows), "
+                                                             "stiffness and damping (constant), table (file)")
+        given = {key: item[key] for key in item if key != "mass"}
+        bearing_values = {**check_section(given, BEARING, path), "name": values["name"] or f"seal at {station}"}
+        _, coefficients, _ = _source(given, bearing_values, path, base, (0.0, 0.0))
+        out.append(under(path, StationSeal, station=station, coefficients=coefficients, mass=values["mass"]))
     return tuple(out)

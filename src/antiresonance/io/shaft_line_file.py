@@ -1,4 +1,4 @@
-"""The ``shaft_line`` model type: a multi-station rotor (segments, added masses, disks, bearings, unbalances).
+"""The ``shaft_line`` model type: a multi-station rotor (segments, added masses, disks, bearings, seals, unbalances).
 
 Every dimensional key takes a number in SI units or a quantity string (``"50 mm"``, ``"211 GPa"``).
 
@@ -40,6 +40,9 @@ Every dimensional key takes a number in SI units or a quantity string (``"50 mm"
     station = "bearing1"        # :mod:`antiresonance.io.shaft_line_bearings`
     stiffness = [[1e8, 2e7], [-3e7, 5e7]]       # N/m
     damping = [[1e6, 1e5], [1e5, 8e5]]          # N·s/m
+    [[seal]]                    # K and C over speed (and an added mass): see
+    station = "stage1"          # :mod:`antiresonance.io.shaft_line_bearings`
+    coefficients = [[0.0, 2e5, 4e5, -4e5, 2e5, 800.0, 40.0, -40.0, 800.0]]
     [[unbalance]]
     station = "midspan"
     magnitude = 1.0e-3          # kg·m
@@ -58,7 +61,7 @@ from ..models.shaft_line import AddedMass, Segment, ShaftLine, StationBearing, U
 from . import common_sections as common
 from .model_spec import ModelSpec
 from .schema import Key, check_section, check_sections, section, tables, under
-from .shaft_line_bearings import BEARING, station_bearings, station_films
+from .shaft_line_bearings import BEARING, SEAL, station_bearings, station_films, station_seals
 
 POISSON = "(-1, 0.5)"
 ROTOR = {
@@ -121,6 +124,9 @@ SECTIONS = {**common.SHARED, "rotor": section("the shaft line's defaults and opt
             "bearing": tables("a bearing at a station: exactly one of stiffness + damping, table, coefficients, "
                               "geometry (a rotor on no bearings has rigid-body modes and no critical speeds)",
                               BEARING, required=True),
+            "seal": tables("a seal at a station (labyrinth, hole-pattern; ROSS SealElement): K and C over speed as a "
+                           "bearing's, and an optional constant added mass; beside a bearing or not, never modulated, "
+                           "no support", SEAL),
             "unbalance": tables("an unbalance at a station", UNBALANCE)}
 
 
@@ -223,7 +229,7 @@ def shaft_line(data: dict, base: Path = Path("."), run: tuple[float, float] | No
                      bearings=bearings, unbalances=tuple(unbalances), gyroscopic=rotor["gyroscopic"],
                      gravity=rotor["gravity"], nominal_speed=rotor["nominal_speed"],
                      shear=rotor["shear_deformation"], output_names=rotor["outputs"] or (),
-                     films=station_films(data, base))
+                     films=station_films(data, base), seals=station_seals(data, base))
 
 
 def _static_loads(segments, names, added, data: dict, gravity: float):

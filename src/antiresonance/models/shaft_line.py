@@ -26,6 +26,13 @@ with :math:`K_s` the exact stiffness of the massless beam segments (per plane, o
 :math:`G_{\theta_z\theta_y} = -I_p` at each station (forward whirl stiffens), and the bearings' 2×2 speed-
 dependent stiffness and damping on (y, z) at their stations.
 
+Seals (:class:`StationSeal`: labyrinth, hole-pattern, damper seals; ROSS's ``SealElement``) act on (y, z) at
+their stations like a bearing, with a 2×2 stiffness K_s(Ω) and damping C_s(Ω) and, optionally, a constant 2×2
+added (fluid) mass M_s: :math:`M_s\ddot q` joins the inertia forces (:meth:`ShaftLine.station_inertia`, not the
+lumped :meth:`ShaftLine.lumped_inertia`: a fluid inertia has no weight), K_s and C_s join the rotor's own,
+unmodulated matrices (a seal does not move with a bearing's pads; :meth:`ShaftLine.system`).  A seal is not a
+support: the static reactions leave it out (:meth:`ShaftLine.without_seals`).
+
 Shear deformation (``ShaftLine(shear=True)``) makes each segment a massless Timoshenko beam, exact under end
 loads (Przemieniecki, *Theory of Matrix Structural Analysis*, 1968, §5.6):
 
@@ -50,7 +57,7 @@ from functools import cached_property
 import numpy as np
 
 from ..bearings.excitation import Excitation
-from ..bearings.protocol import Bearing
+from ..bearings.protocol import Bearing, coefficients_over
 from ..bearings.speed_table import SpeedTable
 from ..errors import InputError, require
 from .system import BearingSlot, RotorSystem, Station, output_names
@@ -222,14 +229,65 @@ class StationBearing:
         """(n, 2, 2) C at the :attr:`speeds`, N·s/m."""
         return self.bearing.breakpoints()[2]
 
-    def table(self) -> np.ndarray:
-        """(n, 9) rows [speed, K (row-major), C (row-major)] of the piecewise-linear form, held beyond the ends."""
-        speeds, stiffness, damping = self.bearing.breakpoints()
-        return np.column_stack([speeds, stiffness.reshape(-1, 4), damping.reshape(-1, 4)])
+    def table(self, span: tuple[float, float] | None = None) -> np.ndarray:
+        """(n, 9) rows [speed, K (row-major), C (row-major)] of the piecewise-linear form, held beyond the ends;
+        with ``span`` = (low, high) rad/s also exact over that range where the table extrapolates linearly."""
+        return _table(self.bearing, span)
 
     def at(self, speed: float) -> tuple[np.ndarray, np.ndarray]:
         """(K, C) at ``speed`` rad/s; :class:`InputError` outside the bearing's speed range."""
         return self.bearing.coefficients(speed)
+
+
+@dataclass(frozen=True, eq=False)
+class StationSeal:
+    """A seal acting on the shaft at a station (module docstring).
+
+    ``coefficients``: its K(Ω) (N/m) and C(Ω) (N·s/m) on (y, z), any
+    :class:`~antiresonance.bearings.protocol.Bearing` (usually a
+    :class:`~antiresonance.bearings.speed_table.SpeedTable`); ``mass``: its constant added mass
+    [[m_yy, m_yz], [m_zy, m_zz]], kg (default zero), whose diagonal must be ≥ 0."""
+
+    station: str
+    coefficients: Bearing
+    mass: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        require(isinstance(self.coefficients, Bearing), "seal", type(self.coefficients).__name__,
+                "must give K and C as a bearing does: LinearBearing or SpeedTable")
+        mass = np.zeros((2, 2)) if self.mass is None else np.asarray(self.mass, dtype=float)
+        require(mass.shape == (2, 2) and bool(np.all(np.isfinite(mass))), "mass",
+                np.asarray(self.mass).tolist(), "must be a finite 2×2 matrix [[m_yy, m_yz], [m_zy, m_zz]], kg")
+        require(bool(np.all(np.diag(mass) >= 0)), "mass", mass.tolist(), "m_yy and m_zz must be ≥ 0 kg")
+        mass.flags.writeable = False
+        object.__setattr__(self, "mass", mass)
+
+    @property
+    def name(self) -> str:
+        return self.coefficients.name or f"seal at {self.station}"
+
+    @property
+    def speeds(self) -> np.ndarray:
+        """Breakpoints in speed (rad/s) of the seal's piecewise-linear form."""
+        return self.coefficients.breakpoints()[0]
+
+    def table(self, span: tuple[float, float] | None = None) -> np.ndarray:
+        """(n, 9) rows [speed, K, C] of the piecewise-linear form (as :meth:`StationBearing.table`)."""
+        return _table(self.coefficients, span)
+
+    def at(self, speed: float) -> tuple[np.ndarray, np.ndarray]:
+        """(K, C) at ``speed`` rad/s; :class:`InputError` outside the seal's speed range."""
+        return self.coefficients.coefficients(speed)
+
+
+def _table(bearing, span: tuple[float, float] | None) -> np.ndarray:
+    """(n, 9) rows [speed, K (row-major), C (row-major)] of ``bearing``'s piecewise-linear form, held beyond the
+    ends; with ``span`` = (low, high) rad/s, rows added at low and high where they go past it, at the bearing's
+    own coefficients there (a linear extrapolation carried over a run's range)."""
+    if span is not None and hasattr(bearing, "over"):
+        bearing = bearing.over(*span)
+    speeds, stiffness, damping = bearing.breakpoints()
+    return np.column_stack([speeds, stiffness.reshape(-1, 4), damping.reshape(-1, 4)])
 
 
 @dataclass(frozen=True)
@@ -273,6 +331,8 @@ class ShaftLine:
         One per station; ``""`` for unnamed ones.  Named stations are the outputs (dof ``<name>_y|z|r``), or
         those of them in ``output_names`` when it is given.
     added_masses, bearings, unbalances : tuples of AddedMass, StationBearing, Unbalance
+    seals : tuple of StationSeal
+        Seals (module docstring), at most one per station, beside a bearing or not.
     gyroscopic : bool
         Include the gyroscopic moments Ω G.
     shear : bool
@@ -299,6 +359,7 @@ class ShaftLine:
     shear: bool = False
     output_names: tuple[str, ...] = ()
     films: tuple = ()
+    seals: tuple[StationSeal, ...] = ()
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "segments", tuple(self.segments))
@@ -313,10 +374,14 @@ class ShaftLine:
         unknown = [n for n in self.output_names if n not in named]
         require(not unknown, "rotor.outputs", unknown, f"must name stations of the line ({', '.join(named)})")
         for group, key in ((self.added_masses, "added_mass"), (self.bearings, "bearing"),
-                           (self.unbalances, "unbalance")):
+                           (self.unbalances, "unbalance"), (self.seals, "seal")):
             for k, item in enumerate(group):
                 require(item.station in named, f"{key}[{k}].station", item.station,
                         f"must be a named station: {', '.join(named)}")
+        object.__setattr__(self, "seals", tuple(self.seals))
+        stations = [seal.station for seal in self.seals]
+        twice = sorted({s for s in stations if stations.count(s) > 1})
+        require(not twice, "seal.station", twice, "one seal per station (give their summed coefficients in one)")
         require(math.isfinite(self.gravity) and self.gravity >= 0, "gravity", self.gravity, "must be ≥ 0 m/s²")
         require(math.isfinite(self.nominal_speed) and self.nominal_speed >= 0, "nominal_speed",
                 self.nominal_speed, "must be ≥ 0 rad/s")
@@ -341,7 +406,12 @@ class ShaftLine:
         return np.concatenate([[0.0], np.cumsum([s.length for s in self.segments])])
 
     def lumped_inertia(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """(mass kg, diametral I_d kg·m², polar I_p kg·m²) at each station."""
+        """(mass kg, diametral I_d kg·m², polar I_p kg·m²) at each station (read-only: computed once per line,
+        it was 1.7 ms of each :meth:`system`, through :meth:`parameters`)."""
+        return self._lumped_inertia
+
+    @cached_property
+    def _lumped_inertia(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         mass, diametral, polar = (np.zeros(self.n_stations) for _ in range(3))
         for k, segment in enumerate(self.segments):
             half = segment.mass / 2
@@ -354,6 +424,8 @@ class ShaftLine:
             mass[k] += added.mass
             diametral[k] += added.diametral
             polar[k] += added.polar
+        for values in (mass, diametral, polar):
+            values.flags.writeable = False
         return mass, diametral, polar
 
     @property
@@ -365,26 +437,45 @@ class ShaftLine:
         return np.array([segment.stiffness(self.shear) for segment in self.segments])
 
     def station_inertia(self) -> tuple[np.ndarray, np.ndarray]:
-        """Per-station 4×4 mass and gyroscopic blocks, (N, 4, 4) each (G multiplies Ω)."""
+        """Per-station 4×4 mass and gyroscopic blocks, (N, 4, 4) each (G multiplies Ω); the mass blocks include
+        the seals' added masses on (y, z)."""
         mass, diametral, polar = self.lumped_inertia()
         m_blocks = np.zeros((self.n_stations, 4, 4))
         g_blocks = np.zeros((self.n_stations, 4, 4))
         m_blocks[:, 0, 0] = m_blocks[:, 1, 1] = mass
+        for seal in self.seals:
+            m_blocks[self.index(seal.station), :2, :2] += seal.mass
         m_blocks[:, 2, 2] = m_blocks[:, 3, 3] = diametral
         if self.gyroscopic:
             g_blocks[:, 2, 3] = polar
             g_blocks[:, 3, 2] = -polar
         return m_blocks, g_blocks
 
-    def bearing_blocks(self, speed: float) -> tuple[np.ndarray, np.ndarray]:
-        """Per-station 4×4 bearing stiffness and damping at ``speed`` rad/s, (N, 4, 4) each."""
+    def bearing_blocks(self, speed: float, seals: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        """Per-station 4×4 stiffness and damping of the bearings and (``seals``) the seals at ``speed`` rad/s,
+        (N, 4, 4) each: what a station adds to the shaft beside its inertia."""
         k_blocks = np.zeros((self.n_stations, 4, 4))
         c_blocks = np.zeros((self.n_stations, 4, 4))
-        for bearing in self.bearings:
-            k, c = bearing.at(speed)
-            s = self.index(bearing.station)
+        for element in (*self.bearings, *(self.seals if seals else ())):
+            k, c = element.at(speed)
+            s = self.index(element.station)
             k_blocks[s, :2, :2] += k
             c_blocks[s, :2, :2] += c
+        return k_blocks, c_blocks
+
+    def bearing_blocks_over(self, speeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`bearing_blocks` (seals included) at each of ``speeds`` rad/s, (m, N, 4, 4) each: one vectorised
+        table interpolation per bearing (the transfer-matrix sweep of 1001 speeds on ROSS's compressor spent 3 s
+        interpolating the 14 tables one speed at a time)."""
+        speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
+        k_blocks = np.zeros((speeds.size, self.n_stations, 4, 4))
+        c_blocks = np.zeros((speeds.size, self.n_stations, 4, 4))
+        for station, element in [(b.station, b.bearing) for b in self.bearings] + \
+                [(s.station, s.coefficients) for s in self.seals]:
+            k, c = coefficients_over(element, speeds)
+            s = self.index(station)
+            k_blocks[:, s, :2, :2] += k
+            c_blocks[:, s, :2, :2] += c
         return k_blocks, c_blocks
 
     def unbalance_vector(self) -> np.ndarray:
@@ -415,45 +506,63 @@ class ShaftLine:
 
     @property
     def speed_range(self) -> tuple[float, float]:
-        """(lowest, highest) speed of the bearing tables, rad/s ((0, ∞) without bearings); the coefficients
-        are held outside it, the gyroscopic moments follow the speed everywhere."""
-        if not self.bearings:
+        """(lowest, highest) speed of the bearing and seal tables, rad/s ((0, ∞) without any); the coefficients
+        are held (or extrapolated) outside it, the gyroscopic moments follow the speed everywhere."""
+        elements = (*self.bearings, *self.seals)
+        if not elements:
             return 0.0, math.inf
-        return (min(float(b.speeds[0]) for b in self.bearings), max(float(b.speeds[-1]) for b in self.bearings))
+        return (min(float(b.speeds[0]) for b in elements), max(float(b.speeds[-1]) for b in elements))
 
     reference_speed = None
     speed_dependent = True  # gyroscopic moments Ω G and the bearing tables
 
     def require_speeds(self, low: float, high: float, what: str = "the run") -> None:
-        """:class:`InputError` naming the first bearing whose coefficients are not defined over ``low``–``high``
-        rad/s (a table outside its speeds, unless it holds its end values): the analyses that sweep or integrate
-        over a speed range check the range they use (a single speed is checked by the bearing itself)."""
-        for station_bearing in self.bearings:
-            first, last = station_bearing.bearing.speed_range
+        """:class:`InputError` naming the first bearing (or seal) whose coefficients are not defined over
+        ``low``–``high`` rad/s (a table outside its speeds, unless it holds or extrapolates its end values): the
+        analyses that sweep or integrate over a speed range check the range they use (a single speed is checked
+        by the bearing itself)."""
+        elements = [("bearing", b.bearing, b.station) for b in self.bearings]
+        elements += [("seal", s.coefficients, s.station) for s in self.seals]
+        for kind, element, station in elements:
+            first, last = element.speed_range
             if not (first <= low and high <= last):
-                table = getattr(station_bearing.bearing, "table_range", (first, last))
-                raise InputError("bearing", station_bearing.bearing.name or station_bearing.station,
-                                 f"speed range [{table[0]:g}, {table[1]:g}] rad/s of the bearing does not cover "
+                table = getattr(element, "table_range", (first, last))
+                raise InputError(kind, element.name or station,
+                                 f"speed range [{table[0]:g}, {table[1]:g}] rad/s of the {kind} does not cover "
                                  f"{what}'s [{low:g}, {high:g}] rad/s; give extrapolate = 'hold' to hold its end "
-                                 "values")
+                                 "values (or 'linear')")
 
     def system(self, speed: float | None = None) -> RotorSystem:
         """The assembled :class:`RotorSystem` at ``speed`` rad/s (default ``nominal_speed``).
 
         Gyroscopic moments are folded into the rotor damping as Ω G; the bearings at that speed form the
-        modulated part (K_b, C_b)."""
+        modulated part (K_b, C_b); the seals at that speed join the rotor's own K and C (their added mass is in
+        M: :meth:`station_inertia`)."""
         speed = self.nominal_speed if speed is None else float(speed)
         n = self.n_dof
         mass, stiffness, gyro = self._shaft_matrices
+        damping = speed * gyro
         bearing_k, bearing_c = np.zeros((n, n)), np.zeros((n, n))
-        k_blocks, c_blocks = self.bearing_blocks(speed)
+        k_blocks, c_blocks = self.bearing_blocks(speed, seals=False)
         for bearing in self.bearings:
             k = self.index(bearing.station)
             span = slice(4 * k, 4 * k + 4)
             bearing_k[span, span] = k_blocks[k]
             bearing_c[span, span] = c_blocks[k]
-        return RotorSystem(mass, stiffness, speed * gyro, bearing_k, bearing_c, self.unbalance_vector().ravel(),
+        if self.seals:
+            stiffness = stiffness.copy()
+            for seal in self.seals:
+                k_s, c_s = seal.at(speed)
+                at = slice(4 * self.index(seal.station), 4 * self.index(seal.station) + 2)
+                stiffness[at, at] += k_s
+                damping[at, at] += c_s
+        return RotorSystem(mass, stiffness, damping, bearing_k, bearing_c, self.unbalance_vector().ravel(),
                            self.outputs(), self.parameters(speed), self.bearing_slots())
+
+    def without_seals(self) -> "ShaftLine":
+        """The same line without its seals (the static reactions: a seal is no support and its fluid mass has no
+        weight)."""
+        return replace(self, seals=()) if self.seals else self
 
     @cached_property
     def _shaft_matrices(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -488,7 +597,8 @@ class ShaftLine:
                 "gyroscopic": int(self.gyroscopic), "shear": int(self.shear),
                 "station_names": [n for n in self.station_names if n],
                 "bearing_stations": [b.station for b in self.bearings],
-                "unbalance_kg_m": [u.magnitude for u in self.unbalances]}
+                "unbalance_kg_m": [u.magnitude for u in self.unbalances],
+                **({"seal_stations": [s.station for s in self.seals]} if self.seals else {})}
 
     def vertical(self) -> np.ndarray:
         """The unit rigid translation in +y of every station (1 at y, 0 at z and the rotations)."""

@@ -5,8 +5,9 @@ What a point is, and which tasks compute it, is the map kind's (:mod:`antiresona
 task per (Ω_ex, ε) point, a full run-up of the problem's model by its own integrator.
 
 Tasks are submitted together and recorded as they finish; the store (:mod:`antiresonance.sweeps.store`) is
-rewritten as each task finishes (a Floquet line or a run-up point: milliseconds to write against tens of
-milliseconds to seconds to compute) and on the way out; progress counts only points on disk.  Rerun with the
+rewritten as tasks finish, once for all those finished by then (a write of a 1000-point store takes 15-110 ms
+with its fsync, a Floquet line 20-30 ms, a run-up point seconds), and on the way out; progress counts only points on
+disk.  A worker lost mid-map costs only the tasks it was running: they run again on the others.  Rerun with the
 same arguments, the sweep computes only the points not yet done; one run at a time holds the store.
 
 SIGINT (Ctrl-C) and SIGTERM are held off while the map runs (:mod:`antiresonance.sweeps.interrupt`): the
@@ -94,10 +95,19 @@ POLL = 0.05  # s between two looks for finished tasks (a signal wakes the loop a
 
 
 def _gather(client, tasks, store: SweepStore, progress, held: Held) -> int:
-    """Record each task as it finishes and write the store before going on (atomically, so a kill at any
-    moment leaves the previous or the new file), and always on the way out (end, error, signal).  On a signal
-    (``held``) the tasks already finished are recorded too, the rest cancelled.  ``progress`` is told only of
-    points already on disk: a point reported finished is never lost."""
+    """Record the tasks as they finish and write the store before going on (atomically, so a kill at any
+    moment leaves the previous or the new file; the tasks that finished together in one write), and always on
+    the way out (end, error, signal).  On a signal (``held``) the tasks already finished are recorded too, the
+    rest cancelled.  ``progress`` is told only of points already on disk: a point reported finished is never
+    lost.
+
+    A task's future is released as soon as the sweep has its result: the client holds only the tasks still to
+    come, so a worker lost mid-map (killed, its machine gone) costs only the tasks it was running, which the
+    scheduler runs again on the others (up to ``distributed.scheduler.allowed-failures`` deaths per task).
+    Held until the end (or while waiting behind one store write per task, which fell behind the workers),
+    the results on that worker were wanted still, and the scheduler computed them all again, before the tasks
+    not yet run: 109 of 200 Ω_ex lines of a two-worker map whose worker was killed with 54 of them on disk
+    (``tests/sweeps/test_dask_cluster.py``), against the 2 or 3 the worker was running now."""
     from distributed import as_completed
 
     total = store.done.size
@@ -109,21 +119,41 @@ def _gather(client, tasks, store: SweepStore, progress, held: Held) -> int:
             if not pending.has_ready():
                 held.wait(POLL)
                 continue
-            future, values = next(pending)
-            computed += _record(store, futures[future], values)
-            if progress is not None:
-                progress(int(store.done.sum()), total)
-        for future, values in pending.next_batch(block=False) if held.received else ():
-            if future.status == "finished":
-                computed += _record(store, futures[future], values)
+            ready = []
+            try:
+                _take_ready(pending, futures, ready)
+            finally:  # a task's error ends the map: the tasks finished before it are kept
+                computed += _record(store, ready, progress, total)
+        if held.received:
+            ready = []
+            _take_ready(pending, futures, ready, finished_only=True)
+            computed += _record(store, ready)
     finally:
         store.flush()
         client.cancel(list(futures))
     return computed
 
 
-def _record(store: SweepStore, index, values) -> int:
-    """Record one finished task and write the store; the number of points it held."""
-    store.record(index, values)
+def _take_ready(pending, futures: dict, ready: list, finished_only: bool = False) -> None:
+    """Move the tasks finished by now from ``pending`` into ``ready`` as ``(index, values)``, their futures
+    dropped from ``futures`` (released); a task's error is raised, the tasks before it left in ``ready``."""
+    while pending.has_ready():
+        future, values = next(pending)
+        index = futures.pop(future)
+        if not finished_only or future.status == "finished":
+            ready.append((index, values))
+
+
+def _record(store: SweepStore, ready: list, progress=None, total: int = 0) -> int:
+    """Record the finished tasks ``ready``, write the store once, then tell ``progress`` the points done after
+    each task in turn (all on disk by then); the number of points the tasks held."""
+    if not ready:
+        return 0
+    done = []
+    for index, values in ready:
+        store.record(index, values)
+        done.append(int(store.done.sum()))
     store.flush()
-    return int(np.size(store.done[index]))
+    for count in done if progress is not None else ():
+        progress(count, total)
+    return sum(int(np.size(store.done[index])) for index, _ in ready)

@@ -19,12 +19,14 @@ from __future__ import annotations
 import numpy as np
 
 from ..linear.peaks import peak_in
+from ..linear.speed_states import modes_at
 from ..periodic.floquet import FloquetControl, mode_labels
 from ..periodic.harmonic_balance import harmonic_balance
 from ..periodic.range_stability import speed_dependent, stability_speeds
 
 CRITICAL_WINDOW = 0.2  # the critical peak is the largest value within ±20 % of the design speed
 SIDEBAND_THRESHOLD = 0.01  # sidebands below 1 % of the unmodulated operating maximum are not flagged
+SIDEBAND_MODES = 12  # modes solved first for a sideband's nearest mode
 
 
 def target_mode(system, speed: float) -> int:
@@ -57,17 +59,27 @@ def sideband_flags(balance, model, output: str, speed_max: float, scale: float) 
         for i in inner:
             if speeds[i] > speed_max or curve[i] < SIDEBAND_THRESHOLD * scale:
                 continue
-            system = model.system(float(speeds[i])) if speed_dependent(model) else (
-                model.system() if hasattr(model, "system") else model)
-            values = np.linalg.eigvals(system.state_matrix())
-            labels = mode_labels(values)
-            upper = np.flatnonzero((labels > 0) & (values.imag > 0))
             frequency = abs(speeds[i] + order * balance.omega_ex)
-            k = upper[np.argmin(np.abs(values.imag[upper] - frequency))]
-            rows.append({"speed_rad_s": float(speeds[i]), "mode": int(labels[k]), "order": order,
-                         "frequency_rad_s": float(frequency), "damping_ratio": float(-values[k].real / abs(values[k])),
+            mode, value = _nearest_mode(model, float(speeds[i]) if speed_dependent(model) else 0.0, frequency)
+            rows.append({"speed_rad_s": float(speeds[i]), "mode": mode, "order": order,
+                         "frequency_rad_s": float(frequency), "damping_ratio": float(-value.real / abs(value)),
                          "amplitude_m": float(curve[i])})
     return sorted(rows, key=lambda r: -r["amplitude_m"])
+
+
+def _nearest_mode(model, speed: float, frequency: float) -> tuple[int, complex]:
+    """(number, eigenvalue) of the oscillatory mode at ``speed`` whose damped frequency is nearest ``frequency``
+    rad/s: the lowest modes (:func:`~antiresonance.analysis.linear.speed_states.modes_at`), doubled in number
+    until one lies above ``frequency`` or every mode is in (a dense solve of every state at each sideband peak
+    was 4 s of each candidate on the turbine)."""
+    count = SIDEBAND_MODES
+    while True:
+        modes = modes_at(model, speed, count)
+        if modes.eigenvalues.size < count or modes.frequencies[-1] > frequency:
+            break
+        count *= 2
+    k = int(np.argmin(np.abs(modes.frequencies - frequency)))
+    return k + 1, complex(modes.eigenvalues[k])
 
 
 def verify_design(model, excitation, design_speed: float, speeds: np.ndarray, output: str,

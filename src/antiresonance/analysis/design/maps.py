@@ -294,11 +294,16 @@ class DesignMap:
                 "speed_rad_s": self.speed, "values": {name: clean(v) for name, v in self.values.items()}}
 
 
-def floquet_map(problem: DesignProblem, omega_ex_values, eps_values) -> DesignMap:
+def floquet_map(problem: DesignProblem, omega_ex_values, eps_values, progress=None) -> DesignMap:
     """Floquet map of ``problem`` in this process (the Dask version is
-    :func:`antiresonance.sweeps.maps.run_map`)."""
-    lines = [floquet_line(problem.system, problem.excitation, w, eps_values, problem.floquet_control,
-                          problem.n_modes, problem.mode) for w in omega_ex_values]
+    :func:`antiresonance.sweeps.maps.run_map`); ``progress``, a callable, is told the fraction of the Ω_ex
+    lines done after each."""
+    lines = []
+    for w in omega_ex_values:
+        lines.append(floquet_line(problem.system, problem.excitation, w, eps_values, problem.floquet_control,
+                                  problem.n_modes, problem.mode))
+        if progress is not None:
+            progress(len(lines) / len(omega_ex_values))
     values = {name: np.array([line[name] for line in lines]) for name in FLOQUET_MAP.fields}
     speed = problem.speed
     return DesignMap(FLOQUET_MAP, np.asarray(omega_ex_values, float), np.asarray(eps_values, float), values, speed,

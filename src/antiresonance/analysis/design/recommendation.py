@@ -9,6 +9,7 @@ exponents.  Both answer a :class:`~antiresonance.analysis.design.maps.DesignProb
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass, replace
 
@@ -65,6 +66,7 @@ def anti_resonance(problem: DesignProblem, omega_ex_values) -> dict:
     system, excitation, control = problem.system, problem.excitation, problem.floquet_control
     speed, n_modes, mode = problem.speed, problem.n_modes, problem.mode
 
+    @functools.cache  # the scan below asks again for the refinement's grid points
     def decay(omega_ex):
         return floquet(system, excitation.at_frequency(omega_ex), control, n_modes, speed,
                        check_truncation=False).decay_rate_of(mode)
@@ -169,11 +171,13 @@ class WholeRange:
 
 
 def _whole_range_choice(problem: DesignProblem, design_map, ranked, whole_range: WholeRange, omega_ex_range,
-                        plain):
+                        plain, progress=None):
     """(index into ``ranked`` of the chosen point, its checks, the candidates tried) by the rule of
-    :class:`WholeRange`; the best-ranked point when none passes.  ``plain``: :meth:`WholeRange.unmodulated`."""
+    :class:`WholeRange`; the best-ranked point when none passes.  ``plain``: :meth:`WholeRange.unmodulated`.
+    ``progress(fraction)`` is told the fraction of the candidates checked after each (1 when it stops early)."""
     tried, checks = [], []
-    for i, j in ranked[:whole_range.candidates]:
+    candidates = ranked[:whole_range.candidates]
+    for i, j in candidates:
         point = at_depth(problem.excitation, float(design_map.eps[j]), float(design_map.omega_ex[i]))
         result = whole_range.check(problem, point, omega_ex_range, plain)
         reasons = whole_range.reasons(result)
@@ -182,7 +186,10 @@ def _whole_range_choice(problem: DesignProblem, design_map, ranked, whole_range:
                       "decay_rate_per_s": float(design_map.values["decay_rate"][i, j]),
                       "operating_max_m": result["operating_max_m"], "stable_all_speeds": result["stable_all_speeds"],
                       "accepted": not reasons, "reasons": reasons})
-        if not reasons and whole_range.objective == "decay":
+        stop = not reasons and whole_range.objective == "decay"
+        if progress is not None:
+            progress(1.0 if stop else len(tried) / len(candidates))
+        if stop:
             break
     passing = [k for k, row in enumerate(tried) if row["accepted"]]
     if not passing:
@@ -192,8 +199,12 @@ def _whole_range_choice(problem: DesignProblem, design_map, ranked, whole_range:
     return chosen, checks[chosen], tried
 
 
+# the stages of recommend() as its ``stage`` callback names them (the first two with their sizes)
+STAGES = ("Floquet map", "whole-range checks", "refining Ω_ex", "verifying by run-up (unmodulated, design point)")
+
+
 def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int = 60, n_eps: int = 8,
-              progress=None, whole_range: WholeRange | None = None) -> dict:
+              progress=None, whole_range: WholeRange | None = None, stage=None) -> dict:
     """Best design point inside ``constraints``: the grid point of largest least-damped (or ``problem.mode``)
     decay rate of the Floquet map at the problem's speed among those that are stable and whose Ω_ex neighbours
     at the same ε are stable too (:meth:`~antiresonance.analysis.design.maps.MapKind.best`), refined in Ω_ex, then
@@ -207,13 +218,21 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
     maximum) is taken, its grid Ω_ex then refined only if the refined point passes too; the result has the
     checks' fields, ``"constraints_met"`` and ``"candidates"`` (each point tried, with why it was refused).
 
-    ``progress(fraction)`` is told how far the two verification run-ups (0 to 1 over both) have come."""
+    ``stage(name)`` is told each stage as it begins (:data:`STAGES`: the Floquet map, the whole-range checks
+    (harmonic balance and Floquet stability over the speeds, candidate by candidate), the refinement in Ω_ex
+    with its Floquet exponents, the verification run-ups), ``progress(fraction)`` how far the current stage has
+    come (0 to 1: the map's Ω_ex lines, the candidates checked, the two run-ups)."""
+    def begin(name):
+        if stage is not None:
+            stage(name)
+
     require(problem.runup is not None, "runup", problem.runup, "the verification needs the run-up settings")
     system, excitation, control = problem.system, problem.excitation, problem.floquet_control
     speed, n_modes, mode = problem.speed, problem.n_modes, problem.mode
     omega_grid = np.linspace(constraints.omega_ex_min, constraints.omega_ex_max, n_omega_ex)
     eps_grid = np.linspace(0.0, constraints.eps_max, n_eps + 1)[1:]
-    design_map = floquet_map(problem, omega_grid, eps_grid)
+    begin(f"{STAGES[0]} ({n_omega_ex} × {n_eps} points)")
+    design_map = floquet_map(problem, omega_grid, eps_grid, progress)
     ranked = design_map.ranked()
     require(bool(ranked), "constraints", constraints, "no stable point inside the constraints")
     omega_ex_range = (constraints.omega_ex_min, constraints.omega_ex_max,
@@ -222,14 +241,17 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
     pick = 0
     if whole_range is not None:
         require(speed is not None, "speed", speed, "the whole-range checks need the design speed")
+        begin(f"{STAGES[1]}, up to {min(whole_range.candidates, len(ranked))} candidates")
         plain = whole_range.unmodulated(problem)
-        pick, checks, tried = _whole_range_choice(problem, design_map, ranked, whole_range, omega_ex_range, plain)
+        pick, checks, tried = _whole_range_choice(problem, design_map, ranked, whole_range, omega_ex_range, plain,
+                                                  progress)
         whole = {**checks, "constraints_met": any(row["accepted"] for row in tried), "candidates": tried,
                  "objective": whole_range.objective}
     i, j = ranked[pick]
     unstable_omegas = design_map.omega_ex[np.any(design_map.values["max_real"] >= 0, axis=1)]
     eps = float(eps_grid[j])
     chosen = at_depth(excitation, eps)
+    begin(STAGES[2])
     local = omega_grid[max(0, i - 1): i + 2]
     refined = anti_resonance(replace(problem, excitation=chosen), local) if local.size == 3 else None
     omega_ex = refined["omega_ex_rad_s"] if refined and refined["stable"] else float(omega_grid[i])
@@ -249,6 +271,7 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
         return runup_point(problem.model, law, problem.runup, problem.control, problem.output,
                            problem.operating_max, critical=speed, progress=half(k))
 
+    begin(STAGES[3])
     reference = verify(excitation.scaled(0.0), 0)
     verified = verify(chosen, 1)
     reduction = 1 - verified["peak_first_critical"] / reference["peak_first_critical"]

@@ -4,7 +4,8 @@ May import: ``models``, ``bearings``, ``solvers`` and the modules of this room; 
 
 ===================  ======================================================================================
 ``modes``            state-space eigenvalues, damping ratios, mode shapes, anti-resonance candidates
-``eigen``            the lowest damped modes (dense, or ARPACK shift-invert on the sparse state matrix), whirl, MAC
+``eigen``            the lowest damped modes (dense, or ARPACK shift-invert on the sparse pencil), whirl, MAC
+``speed_states``     the lowest modes at each speed, solved once per command and shared by its analyses
 ``campbell``         modes tracked over speed (MAC), critical speeds as refined 1×, 2×… crossings
 ``stability``        least log dec over speed, onset of instability, whirl frequency ratio, Level I verdict
 ``response``         analytic steady unbalance response vs speed (orbit ellipses)

@@ -23,7 +23,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
-from .eigen import DENSE_MAX_STATES, DampedModes, ModalQuantities, damped_modes, log_dec, mac
+from .eigen import DENSE_MAX_STATES, DampedModes, ModalQuantities, log_dec, mac
+from .speed_states import modes_at
 
 SPARE = 4
 WEAK_MATCH = 0.6  # MAC below which a step between two speeds is halved to keep the tracking
@@ -104,7 +105,7 @@ def _next(model, previous: DampedModes, speed_from: float, speed: float, carried
           depth: int = 0) -> DampedModes:
     """The modes at ``speed`` in the order of ``previous`` (at ``speed_from``); where a reported mode's best match
     has MAC < :data:`WEAK_MATCH`, the step is halved (up to :data:`MAX_HALVINGS` times) and tracked through."""
-    current = damped_modes(model.system(speed), carried, start=previous.basis)
+    current = modes_at(model, speed, carried, start=previous.basis)
     width = min(previous.eigenvalues.size, current.eigenvalues.size)
     head = _reordered(previous, np.arange(width))
     order = match(head, current)
@@ -119,7 +120,7 @@ def _next(model, previous: DampedModes, speed_from: float, speed: float, carried
 def tracked_modes(model, speeds: np.ndarray, count: int) -> list[DampedModes]:
     """The modes at each speed, columns in the tracked order (``count`` + :data:`SPARE` carried)."""
     carried = count + SPARE
-    found = [damped_modes(model.system(float(speeds[0])), carried)]
+    found = [modes_at(model, float(speeds[0]), carried)]
     for before, speed in zip(speeds[:-1], speeds[1:]):
         found.append(_next(model, found[-1], float(before), float(speed), carried, count))
     return found
@@ -127,7 +128,7 @@ def tracked_modes(model, speeds: np.ndarray, count: int) -> list[DampedModes]:
 
 def _mode_like(model, speed: float, shape: np.ndarray, carried: int, start=None) -> tuple[complex, str]:
     """Eigenvalue and whirl at ``speed`` of the mode whose shape best matches ``shape``."""
-    modes = damped_modes(model.system(speed), carried, start=start)
+    modes = modes_at(model, speed, carried, start=start)
     k = int(np.argmax(mac(shape[:, None], modes.shapes)[0]))
     return complex(modes.eigenvalues[k]), modes.whirl[k]
 

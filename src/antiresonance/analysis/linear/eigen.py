@@ -4,7 +4,8 @@ The eigenvalues of :math:`\dot x = A x`, :math:`x = [q, \dot q]` (:meth:`RotorSy
 :math:`\lambda = -\zeta\omega_n + i\omega_d`; one of each conjugate pair is kept (Im λ > 0, oscillatory roots
 only), the lowest ``count`` by :math:`\omega_d`.  Small systems (≤ :data:`DENSE_MAX_STATES` states) are solved
 densely (LAPACK ``geev``); larger ones by ARPACK in shift-invert mode about σ (the eigenvalues nearest σ, i.e.
-the lowest for σ ≈ 0) on the sparse A, whose lower blocks :math:`-M^{-1}K`, :math:`-M^{-1}C` keep the band of the shaft line.
+the lowest for σ ≈ 0) on the sparse pencil :math:`A x = \lambda B x` (:func:`sparse_pencil`), whose blocks K, C,
+M keep the band of the shaft line.
 
 Logarithmic decrement :math:`\delta = -2\pi\,\mathrm{Re}\,\lambda/\mathrm{Im}\,\lambda = 2\pi\zeta/\sqrt{1-\zeta^2}`
 (API 684 §1.7; ROSS's ``log_dec``).
@@ -79,51 +80,53 @@ def _upper(values: np.ndarray, vectors: np.ndarray, count: int) -> tuple[np.ndar
     return values[keep], vectors[:, keep]
 
 
-def sparse_state_matrix(system: RotorSystem):
-    """The state matrix A as a sparse CSC matrix (M⁻¹K and M⁻¹C by a sparse LU of M)."""
+def sparse_pencil(system: RotorSystem):
+    r"""The pencil (A, B) of :math:`A x = \lambda B x`, :math:`A = [[0, I], [-K, -C]]`, :math:`B = [[I, 0], [0, M]]`,
+    as sparse CSC matrices: the same eigenpairs as the state matrix, without forming :math:`M^{-1}K` (a dense
+    solve of every column, then a scan for its nonzeros: 68 ms of each 0.16 s solve on ROSS's 1768-state
+    compressor)."""
     import scipy.sparse as sp
-    from scipy.sparse.linalg import splu
 
     mass, damping, stiffness = system.matrices()
-    n = system.n_dof
-    solve = splu(sp.csc_matrix(mass))
-    lower_k = sp.csr_matrix(solve.solve(stiffness))
-    lower_c = sp.csr_matrix(solve.solve(damping))
-    return sp.bmat([[None, sp.identity(n)], [-lower_k, -lower_c]], format="csc")
+    eye = sp.identity(system.n_dof, format="csc")
+    a = sp.bmat([[None, eye], [-sp.csc_matrix(stiffness), -sp.csc_matrix(damping)]], format="csc")
+    return a, sp.block_diag([eye, sp.csc_matrix(mass)], format="csc")
 
 
 def _shift_invert_pairs(system: RotorSystem, count: int, sigma: float, start: np.ndarray | None):
-    """The lowest ``count`` oscillatory eigenpairs by ARPACK (implicitly restarted Arnoldi, Lehoucq, Sorensen &
-    Yang 1998) in shift-invert mode about σ; ``start`` seeds the Arnoldi vector (a neighbouring speed's
-    modes), else a fixed pseudo-random vector (:data:`SEED`: the same answer on every run, where ARPACK's own
-    random start moved results in the 8th digit).  Returns (values, vectors, start vector for the next call)."""
-    from scipy.sparse.linalg import eigs
+    r"""The lowest ``count`` oscillatory eigenpairs by ARPACK (implicitly restarted Arnoldi, Lehoucq, Sorensen &
+    Yang 1998) in shift-invert mode about σ, :math:`(A - \sigma B)^{-1} B` on :func:`sparse_pencil`; ``start``
+    seeds the Arnoldi vector (a neighbouring speed's modes), else a fixed pseudo-random vector (:data:`SEED`:
+    the same answer on every run, where ARPACK's own random start moved results in the 8th digit).  Returns
+    (values, vectors, start vector for the next call)."""
+    from scipy.sparse.linalg import LinearOperator, eigs, splu
 
-    a = sparse_state_matrix(system)
+    a, b = sparse_pencil(system)
     size = a.shape[0]
     wanted = min(2 * count + 6, size - 2)
     seed = np.random.default_rng(SEED).standard_normal(size) if start is None or start.shape != (size,) else start
-    values, vectors = eigs(a, k=wanted, sigma=sigma, which="LM", v0=seed)
+    shifted = splu((a - sigma * b).tocsc())
+    operator = LinearOperator((size, size), matvec=lambda v: shifted.solve(b @ v), dtype=float)
+    values, vectors = eigs(operator, k=wanted, which="LM", v0=seed)
+    values = sigma + 1.0 / values  # ν = 1/(λ - σ)
     values, vectors = _upper(values, vectors, count)
-    values, vectors = polished(a, values, vectors)
+    values, vectors = polished(a, b, values, vectors)
     return values, vectors, np.real(vectors.sum(axis=1))
 
 
-def polished(a, values: np.ndarray, vectors: np.ndarray, sweeps: int = 1) -> tuple[np.ndarray, np.ndarray]:
-    r"""Eigenpairs refined by inverse iteration with the eigenvalue as shift: :math:`x = (A - \mu I)^{-1} v`,
-    :math:`\mu \leftarrow \mu + v^H v / v^H x`, :math:`v \leftarrow x/\|x\|` (ARPACK's pairs are accurate to
-    about 1e-7 on a stiff shaft line, whose :math:`\|A\|` is large; one sweep, converging quadratically, brings
-    them to about 1e-12)."""
-    from scipy.sparse import identity
+def polished(a, b, values: np.ndarray, vectors: np.ndarray, sweeps: int = 1) -> tuple[np.ndarray, np.ndarray]:
+    r"""Eigenpairs of :math:`A x = \lambda B x` refined by inverse iteration with the eigenvalue as shift:
+    :math:`x = (A - \mu B)^{-1} B v`, :math:`\mu \leftarrow \mu + v^H v / v^H x`, :math:`v \leftarrow x/\|x\|`
+    (ARPACK's pairs are accurate to about 1e-7 on a stiff shaft line, whose :math:`\|A\|` is large; one sweep,
+    converging quadratically, brings them to about 1e-12)."""
     from scipy.sparse.linalg import splu
 
     values, vectors = values.copy(), vectors.copy()
-    eye = identity(a.shape[0], format="csc", dtype=complex)
     for m in range(values.size):
         mu, v = values[m], vectors[:, m] / np.linalg.norm(vectors[:, m])
         for _ in range(sweeps):
             try:
-                x = splu((a - mu * eye).tocsc()).solve(v)
+                x = splu((a - mu * b).tocsc()).solve(b @ v)
             except RuntimeError:  # μ is an eigenvalue to rounding
                 break
             mu = mu + np.vdot(v, v) / np.vdot(v, x)

@@ -93,6 +93,15 @@ def local_maxima(values: np.ndarray, floor: float = FLOOR) -> np.ndarray:
     return inner[values[inner] >= floor * values.max()]
 
 
+def _evaluated(evaluate, grids: list[np.ndarray]) -> list[dict[str, np.ndarray]]:
+    """``evaluate`` of each grid, in one call on all of them (a sweep's cost is mostly per call)."""
+    if not grids:
+        return []
+    values = evaluate(np.concatenate(grids))
+    ends = np.cumsum([0] + [g.size for g in grids])
+    return [{dof: np.asarray(v)[a:b] for dof, v in values.items()} for a, b in zip(ends[:-1], ends[1:])]
+
+
 def refined_peaks(speeds: np.ndarray, curves: dict[str, np.ndarray],
                   evaluate: Callable[[np.ndarray], dict[str, np.ndarray]], criticals) -> list[dict]:
     """Refined, de-duplicated peaks (module docstring).
@@ -107,24 +116,25 @@ def refined_peaks(speeds: np.ndarray, curves: dict[str, np.ndarray],
     criticals = list(criticals)
     found = {(dof, int(k)) for dof, values in curves.items() for k in local_maxima(values)}
     rows: dict[tuple[str, str], dict] = {}
-    for k in sorted({k for _, k in found}):
-        zoom = np.linspace(speeds[k - 1], speeds[k + 1], ZOOM)
-        fine = evaluate(zoom)
+    grid = sorted({k for _, k in found})
+    zooms = [np.linspace(speeds[k - 1], speeds[k + 1], ZOOM) for k in grid]
+    closer_grids = {}
+    for k, zoom, fine in zip(grid, zooms, _evaluated(evaluate, zooms)):
         for dof in sorted(d for d, j in found if j == k):
-            values = np.asarray(fine[dof])
-            j = int(np.clip(np.argmax(values), 1, ZOOM - 2))
-            closer = np.linspace(zoom[j - 1], zoom[j + 1], ZOOM)
-            values = np.asarray(evaluate(closer)[dof])
-            j = int(np.clip(np.argmax(values), 1, ZOOM - 2))
-            speed, amplitude = _vertex(closer[j - 1:j + 2], values[j - 1:j + 2])
-            if criticals:
-                label, near = min(criticals, key=lambda c: abs(c[1] - speed))
-            else:
-                label, near = f"peak {k}", speed
-            row = {"dof": dof, "speed_rad_s": speed, "amplitude_m": amplitude, "near": label,
-                   "near_speed_rad_s": float(near), "interior": True}
-            key = (dof, label)
-            if key not in rows or rows[key]["amplitude_m"] < amplitude:
-                rows[key] = row
+            j = int(np.clip(np.argmax(np.asarray(fine[dof])), 1, ZOOM - 2))
+            closer_grids[k, dof] = np.linspace(zoom[j - 1], zoom[j + 1], ZOOM)
+    for ((k, dof), closer), fine in zip(closer_grids.items(), _evaluated(evaluate, list(closer_grids.values()))):
+        values = np.asarray(fine[dof])
+        j = int(np.clip(np.argmax(values), 1, ZOOM - 2))
+        speed, amplitude = _vertex(closer[j - 1:j + 2], values[j - 1:j + 2])
+        if criticals:
+            label, near = min(criticals, key=lambda c: abs(c[1] - speed))
+        else:
+            label, near = f"peak {k}", speed
+        row = {"dof": dof, "speed_rad_s": speed, "amplitude_m": amplitude, "near": label,
+               "near_speed_rad_s": float(near), "interior": True}
+        key = (dof, label)
+        if key not in rows or rows[key]["amplitude_m"] < amplitude:
+            rows[key] = row
     order = {dof: n for n, dof in enumerate(curves)}
     return sorted(rows.values(), key=lambda r: (r["near_speed_rad_s"], order[r["dof"]]))

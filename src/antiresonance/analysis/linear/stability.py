@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .eigen import damped_modes
+from .speed_states import modes_at
 
 REQUIRED_LOG_DEC = 0.1
 DELTA_FLOOR = 2.0 * math.pi * 1e-9
@@ -140,7 +140,7 @@ class StabilityResult:
 
 def least_damped(model, speed: float, n_modes: int) -> tuple[float, float]:
     """(least log dec, damped frequency rad/s of that mode) of the lowest ``n_modes`` modes at ``speed``."""
-    modes = damped_modes(model.system(speed), n_modes)
+    modes = modes_at(model, speed, n_modes)
     k = int(np.argmin(modes.log_decs))
     return float(modes.log_decs[k]), float(modes.frequencies[k])
 

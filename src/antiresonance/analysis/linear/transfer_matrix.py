@@ -33,10 +33,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from ...models.shaft_line import ShaftLine
+from .eigen import DENSE_MAX_STATES
 from .peaks import refined_peaks
 from .response import ResponseResult, dof_curves, station_amplitudes
+from .speed_states import modes_at
 
 BATCH = 256  # λ values per vectorised sweep
+STABILITY_MODES = 12  # oscillatory modes the stability flag checks on a large system (ROSS's run_modal lists 12)
 
 
 def _scaling(line: ShaftLine) -> np.ndarray:
@@ -71,12 +74,10 @@ class Chain:
         inv = 1.0 / self.scale
         z = (lam[:, None, None, None] ** 2 * self.mass[None]
              + (lam * speeds)[:, None, None, None] * self.gyro[None]).astype(complex)
-        unique = np.unique(speeds)
-        for speed in unique:
-            k_b, c_b = self.line.bearing_blocks(float(speed))
-            rows = speeds == speed
-            z[rows] += (k_b * inv[:, None] * inv[None, :])[None] + \
-                lam[rows, None, None, None] * (c_b * inv[:, None] * inv[None, :])[None]
+        unique, which = np.unique(speeds, return_inverse=True)
+        k_b, c_b = self.line.bearing_blocks_over(unique)
+        scaling = inv[:, None] * inv[None, :]
+        z += (k_b * scaling)[which] + lam[:, None, None, None] * (c_b * scaling)[which]
         return z
 
     def sweep(self, z: np.ndarray, force: np.ndarray | None = None):
@@ -84,39 +85,52 @@ class Chain:
 
         Returns ``(phase, log_abs)`` of D (module docstring) and, when ``force`` (P, N, 4) is given, the
         displacements (P, N, 4) solving Λ(λ) u = f (unscaled, SI)."""
+        if force is None:
+            return self._sweep(z, None)
+        phase, log_abs, u = self._sweep(z, force[..., None])
+        return phase, log_abs, u[..., 0]
+
+    def solve(self, z: np.ndarray, force: np.ndarray) -> np.ndarray:
+        """The displacements (P, N, 4, r) solving Λ(λ) u = f for r right-hand sides ``force`` (P, N, 4, r) at
+        once (the harmonic balance's unit forces), m."""
+        return self._sweep(z, force, determinant=False)[2]
+
+    def _sweep(self, z: np.ndarray, force: np.ndarray | None, determinant: bool = True):
+        """:meth:`sweep` with ``force`` (P, N, 4, r); D left at 1 without ``determinant``."""
         p, n = z.shape[0], z.shape[1]
         s = np.zeros((p, 4, 4), dtype=complex)
-        e = np.zeros((p, 4), dtype=complex)
         phase = np.ones(p, dtype=complex)
         log_abs = np.zeros(p)
         keep = []
-        f = None if force is None else force / self.scale[None, None, :]
+        f = None if force is None else force / self.scale[None, None, :, None]
+        e = None if f is None else np.zeros((p, 4, f.shape[3]), dtype=complex)
         for k in range(n - 1):
             block = self.blocks[k]
             w = s + z[:, k] + block[None, :4, :4]
-            sign, logdet = np.linalg.slogdet(w)
-            phase, log_abs = phase * sign, log_abs + logdet
+            if determinant:
+                sign, logdet = np.linalg.slogdet(w)
+                phase, log_abs = phase * sign, log_abs + logdet
             rhs = np.broadcast_to(block[:4, 4:], (p, 4, 4))
             if f is not None:
-                g = e - f[:, k]
-                solved = np.linalg.solve(w, np.concatenate([rhs, g[:, :, None]], axis=2))
-                x, y = solved[:, :, :4], solved[:, :, 4]
+                solved = np.linalg.solve(w, np.concatenate([rhs, e - f[:, k]], axis=2))
+                x, y = solved[:, :, :4], solved[:, :, 4:]
                 keep.append((x, y))
-                e = -np.einsum("ij,pj->pi", block[4:, :4], y)
+                e = -(block[4:, :4] @ y)
             else:
                 x = np.linalg.solve(w, rhs)
-            s = block[None, 4:, 4:] - np.einsum("ij,pjk->pik", block[4:, :4], x)
+            s = block[None, 4:, 4:] - block[4:, :4] @ x  # matmul: einsum's C loop was 3× slower here
         t = s + z[:, n - 1]
-        sign, logdet = np.linalg.slogdet(t)
-        phase, log_abs = phase * sign, log_abs + logdet
+        if determinant:
+            sign, logdet = np.linalg.slogdet(t)
+            phase, log_abs = phase * sign, log_abs + logdet
         if f is None:
             return phase, log_abs
-        u = np.empty((p, n, 4), dtype=complex)
-        u[:, n - 1] = np.linalg.solve(t, (f[:, n - 1] - e)[:, :, None])[:, :, 0]
+        u = np.empty((p, n, 4, f.shape[3]), dtype=complex)
+        u[:, n - 1] = np.linalg.solve(t, f[:, n - 1] - e)
         for k in range(n - 2, -1, -1):
             x, y = keep[k]
-            u[:, k] = -(np.einsum("pij,pj->pi", x, u[:, k + 1]) + y)
-        return phase, log_abs, u * self.scale[None, None, :]
+            u[:, k] = -(x @ u[:, k + 1] + y)
+        return phase, log_abs, u * self.scale[None, None, :, None]
 
     def determinant(self, lam, speed: float) -> tuple[np.ndarray, np.ndarray]:
         """(phase, log|D|) of D(λ) at one speed, for an array of λ."""
@@ -406,6 +420,16 @@ def campbell(line: ShaftLine, speeds: np.ndarray, omega_max: float, decay_max: f
     return CampbellResult(speeds, freq, zeta, direction)
 
 
+def _eigenvalues(line: ShaftLine, speed: float) -> np.ndarray:
+    """Every eigenvalue of the system at ``speed`` up to :data:`~.eigen.DENSE_MAX_STATES` states, else those of the
+    lowest :data:`STABILITY_MODES` oscillatory modes (shift-invert, shared with the command's other analyses: a
+    dense solve of ROSS's 1768-state compressor is 4.8 s, and its stability flag took nine)."""
+    system = line.system(speed)
+    if 2 * system.n_dof <= DENSE_MAX_STATES:
+        return np.linalg.eigvals(system.state_matrix())
+    return modes_at(line, speed, STABILITY_MODES).eigenvalues
+
+
 def _decaying(eigenvalues: np.ndarray) -> bool:
     """Re λ < 1e-9 |λ| for every eigenvalue: the stiff local modes far from the bearings are undamped to
     rounding (|Re λ| ~ 1e-10 |λ| either sign), which is not an instability."""
@@ -444,15 +468,12 @@ def unbalance_response(line: ShaftLine, speeds: np.ndarray, criticals=None) -> R
     :math:`\Lambda(i\Omega)\hat q = u\,\Omega^2` with the bearings and gyroscopic moments at each Ω; the result
     is the analytic response's :class:`ResponseResult` (0-pk amplitudes, orbit semi-axes, peaks near ``criticals``:
     a list of (label, rad/s), by default the response's own :func:`steady_criticals`; ``[]``: no peaks).  ``stable`` says
-    whether the assembled system has no growing eigenvalue (:func:`_decaying`) at 9 speeds over the range."""
-    from .modes import modes
-
+    whether the assembled system has no growing eigenvalue (:func:`_decaying`, :func:`_eigenvalues`) at 9 speeds over the range."""
     speeds = np.asarray(speeds, dtype=float)
     chain = Chain.of(line)
     station = station_response(line, speeds, chain)
     amplitude, minor = station_amplitudes(station)
-    checks = np.linspace(speeds[0], speeds[-1], 9)
-    stable = bool(all(_decaying(modes(line.system(float(s))).eigenvalues) for s in checks))
+    stable = bool(all(_decaying(_eigenvalues(line, float(s))) for s in np.linspace(speeds[0], speeds[-1], 9)))
     names = tuple(s.name for s in line.outputs())
     criticals = steady_criticals(speeds, amplitude) if criticals is None else criticals
 

@@ -65,6 +65,7 @@ from ...solvers.sparse import sparse_rows
 from ...solvers.step_rule import StepControl, step_rule
 from ...solvers.waveform import HEADER
 from ..linear.modes import OSCILLATORY
+from ..linear.speed_states import kept
 
 RESOLUTION = 1e-10  # |μ| below which a multiplier is not resolved by the double-precision monodromy matrix
 MIN_STEPS = 48
@@ -97,21 +98,31 @@ class FloquetControl:
                        stability_factor=self.stability_factor / 2)
 
 
-def first_order_terms(system: RotorSystem, excitation) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    r"""(A_0, terms (m, 2n, 2n), waves (m, width)): :math:`A(\theta) = A_0 + \sum_j g_j(\theta) A_j`.
+def first_order_terms(system: RotorSystem, excitation, basis: Basis | None = None
+                      ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    r"""(A_0, terms (m, 2n, 2n), waves (m, width)): :math:`A(\theta) = A_0 + \sum_j g_j(\theta) A_j`, projected on
+    ``basis`` when one is given (then (m, 2r, 2r)).
 
     The modulated matrices come from ``modulation.kernel_matrices(system)``, the contract of the run-up kernel
     (:func:`antiresonance.analysis.transient.rk4_stepper.assembled_operands`): an :class:`Excitation` gives
     :math:`A_K, A_C` of the module docstring, a table law such as
     :class:`~antiresonance.bearings.periodic.PeriodicCoefficients` one term per harmonic."""
-    n = system.n_dof
-    a0 = system.state_matrix()
+    basis = basis or Basis(None, None, 0, 0)
+    a0 = basis.state_matrix(system)
     k_terms, wave_k, c_terms, wave_c = excitation.kernel_matrices(system)
+    reduced = basis.shapes is not None  # the terms reduced as they are built, else built whole and projected
+    n = basis.shapes.shape[1] if reduced else system.n_dof
     terms = np.zeros((len(k_terms) + len(c_terms), 2 * n, 2 * n))
+
+    def lower(matrix):
+        return basis.lower(system.mass, matrix) if reduced else -np.linalg.solve(system.mass, matrix)
+
     for j, matrix in enumerate(k_terms):
-        terms[j, n:, :n] = -np.linalg.solve(system.mass, matrix)
+        terms[j, n:, :n] = lower(matrix)
     for j, matrix in enumerate(c_terms, start=len(k_terms)):
-        terms[j, n:, n:] = -np.linalg.solve(system.mass, matrix)
+        terms[j, n:, n:] = lower(matrix)
+    if basis.right is not None and not reduced:
+        terms = np.array([basis.project(t) for t in terms])
     width = max(wave_k.shape[1], wave_c.shape[1])
     waves = np.zeros((terms.shape[0], width))
     waves[:len(k_terms)] = aligned_rows(wave_k, width)
@@ -131,15 +142,35 @@ def aligned_rows(rows: np.ndarray, width: int) -> np.ndarray:
 
 @dataclass(frozen=True, eq=False)
 class Basis:
-    """Real modal basis: ``right`` (2n, r) and ``left`` (r, 2n) with left @ right = I; ``None`` for the full state."""
+    r"""Real modal basis: ``right`` (2n, r) and ``left`` (r, 2n) with left @ right = I; ``None`` for the full state.
+    ``shapes``: the Q (n, m) of a Ritz basis (:func:`_ritz_columns`), whose projections are the Galerkin-reduced
+    first-order forms, :math:`L A R = [[0, I], [-M_r^{-1}Q^TKQ, -M_r^{-1}Q^TCQ]]`, :math:`M_r = Q^TMQ`: built
+    from the reduced matrices, without the full A (its two n×n solves were most of a check's cost)."""
 
     right: np.ndarray | None
     left: np.ndarray | None
     modes_kept: int
     modes_total: int
+    shapes: np.ndarray | None = None
 
     def project(self, matrix: np.ndarray) -> np.ndarray:
         return matrix if self.right is None else self.left @ matrix @ self.right
+
+    def state_matrix(self, system: RotorSystem, a_k: float = 1.0, a_c: float = 1.0) -> np.ndarray:
+        """L A(a_k, a_c) R, the projected :meth:`RotorSystem.state_matrix` (the same to rounding)."""
+        if self.shapes is None:
+            return self.project(system.state_matrix(a_k, a_c))
+        mass, damping, stiffness = system.matrices(a_k, a_c)
+        m = self.shapes.shape[1]
+        out = np.zeros((2 * m, 2 * m))
+        out[:m, m:] = np.eye(m)
+        out[m:, :m], out[m:, m:] = self.lower(mass, stiffness), self.lower(mass, damping)
+        return out
+
+    def lower(self, mass: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+        """:math:`-M_r^{-1}Q^T X Q`, the reduced block of :math:`-M^{-1}X` (Ritz bases only)."""
+        q = self.shapes
+        return -np.linalg.solve(q.T @ mass @ q, q.T @ matrix @ q)
 
 
 def mode_labels(eigenvalues: np.ndarray) -> np.ndarray:
@@ -179,9 +210,23 @@ def reduced_basis(system: RotorSystem, n_modes: int | None, kind: str = "modal")
         return Basis(None, None, total, total)
     require(1 <= n_modes, "n_modes", n_modes, "must be ≥ 1")
     n_modes = min(n_modes, total)
-    right, left = (_modal_columns(values, vectors, labels, n_modes) if kind == "modal"
-                   else _ritz_columns(system, n_modes))
-    return Basis(right, left, n_modes, total)
+    if kind == "modal":
+        return Basis(*_modal_columns(values, vectors, labels, n_modes), n_modes, total)
+    return _ritz_basis(system, n_modes, total)
+
+
+def check_basis(system: RotorSystem, n_modes: int | None, kind: str) -> Basis:
+    """:func:`reduced_basis`, without the full eigen-solve that only counts the modes where a Ritz basis of
+    fewer modes than degrees of freedom is asked (the verdicts over many speeds: 0.16 s a speed on the turbine)."""
+    if kind == "ritz" and n_modes is not None and n_modes < system.n_dof:
+        return _ritz_basis(system, n_modes, n_modes)
+    return reduced_basis(system, n_modes, kind)
+
+
+def check_basis_at(model, speed: float, system: RotorSystem, n_modes: int | None, kind: str) -> Basis:
+    """:func:`check_basis` of ``system`` = ``model.system(speed)``, built once per command (the design's
+    candidates check the same grid speeds: :func:`~antiresonance.analysis.linear.speed_states.kept`)."""
+    return kept("floquet basis", model, speed, lambda: check_basis(system, n_modes, kind), n_modes, kind)
 
 
 def _modal_columns(values, vectors, labels, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
@@ -201,8 +246,14 @@ def _modal_columns(values, vectors, labels, n_modes: int) -> tuple[np.ndarray, n
     return full[:, kept], inverse[kept, :]
 
 
-def _ritz_columns(system: RotorSystem, n_modes: int) -> tuple[np.ndarray, np.ndarray]:
-    r"""(R, L) of the Ritz basis: the lowest ``n_modes`` undamped modes of :math:`(K + \mathrm{sym}\,K_b, M)` and
+def _ritz_basis(system: RotorSystem, n_modes: int, total: int) -> Basis:
+    r"""The Ritz basis (:func:`_ritz_columns`) with its shapes Q, which :meth:`Basis.state_matrix` projects by."""
+    right, left, q = _ritz_columns(system, n_modes)
+    return Basis(right, left, n_modes, total, q)
+
+
+def _ritz_columns(system: RotorSystem, n_modes: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    r"""(R, L, Q) of the Ritz basis: the lowest ``n_modes`` undamped modes of :math:`(K + \mathrm{sym}\,K_b, M)` and
     the static shapes :math:`(K + \mathrm{sym}\,K_b)^{-1} e_j` of unit forces at the bearing dofs,
     orthonormalised into Q.  R = diag(Q, Q) with left inverse L = diag(Qᵀ, (QᵀMQ)⁻¹QᵀM), so that L A R is the
     first-order form of the Galerkin-reduced (QᵀMQ, QᵀCQ, QᵀKQ) and the modulated bearing terms project the
@@ -223,7 +274,7 @@ def _ritz_columns(system: RotorSystem, n_modes: int) -> tuple[np.ndarray, np.nda
     zero = np.zeros_like(q)
     right = np.block([[q, zero], [zero, q]])
     left = np.block([[q.T, zero.T], [zero.T, np.linalg.solve(reduced_mass, q.T @ mass)]])
-    return right, left
+    return right, left, q
 
 
 @dataclass(frozen=True, eq=False)
@@ -344,9 +395,9 @@ def steps_per_period(system: RotorSystem, excitation: Excitation, control: Floqu
     is what is integrated: its step is not set by the stiff modes it leaves out)."""
     if control.steps is not None:
         return int(control.steps)
-    eigenvalues = [np.linalg.eigvals(matrix if basis is None else basis.project(matrix))
-                   for matrix in (system.state_matrix(1 + s_k * excitation.eps, 1 + s_c * excitation.eps_damping)
-                                  for s_k in (-1, 1) for s_c in (-1, 1))]
+    basis = basis or Basis(None, None, 0, 0)
+    eigenvalues = [np.linalg.eigvals(basis.state_matrix(system, 1 + s_k * excitation.eps, 1 + s_c * excitation.eps_damping))
+                   for s_k in (-1, 1) for s_c in (-1, 1)]
     rule = step_rule(control.points_per_period, control.stability_factor,
                      (excitation.harmonics * excitation.omega_ex,), eigenvalues)
     return max(rule.steps_over(2 * math.pi / excitation.omega_ex), MIN_STEPS)
@@ -360,9 +411,7 @@ class _Operands:
 
 
 def _operands(system: RotorSystem, excitation, basis: Basis) -> _Operands:
-    a0, terms, waves = first_order_terms(system, excitation)
-    a0 = basis.project(a0)
-    terms = np.array([basis.project(t) for t in terms])
+    a0, terms, waves = first_order_terms(system, excitation, basis)
     return _Operands(tuple(sparse_rows(a0, terms)), waves, a0.shape[0])
 
 
@@ -404,7 +453,7 @@ def floquet_path(system: RotorSystem, excitation: Excitation, scales=(1.0,),
     require(scales.size > 0 and np.all(np.diff(scales) >= 0) and scales[0] >= 0 and scales[-1] <= 1,
             "scales", scales.tolist(), "must be ascending values in [0, 1]")
     basis = reduced_basis(system, n_modes, control.basis)
-    eigenvalues = np.linalg.eigvals(basis.project(system.state_matrix()))
+    eigenvalues = np.linalg.eigvals(basis.state_matrix(system))
     labels = mode_labels(eigenvalues)
     basis_info = {"modes_kept": basis.modes_kept, "modes_total": basis.modes_total,
                   "states": int(eigenvalues.size)}
@@ -497,12 +546,9 @@ def floquet_growth(model, excitation: Excitation, speed: float, n_modes: int | N
     known modulo Ω_ex only (in [0, Ω_ex/2]: the motion's frequency is it or Ω_ex minus it; Ω_ex/2 at a principal
     parametric resonance)."""
     system = model.system(speed)  # a model whose matrices do not depend on speed ignores the speed
-    if control.basis == "ritz" and n_modes is not None and n_modes < system.n_dof:  # no full eigen-solve needed
-        basis = Basis(*_ritz_columns(system, n_modes), n_modes, n_modes)
-    else:
-        basis = reduced_basis(system, n_modes, control.basis)
+    basis = check_basis_at(model, speed, system, n_modes, control.basis)
     if not excitation.omega_ex > 0:
-        values = np.linalg.eigvals(basis.project(system.state_matrix()))
+        values = np.linalg.eigvals(basis.state_matrix(system))
         k = int(np.argmax(values.real))
         return float(values[k].real), float(abs(values[k].imag))
     period = 2 * math.pi / excitation.omega_ex

@@ -36,9 +36,11 @@ from scipy.linalg.lapack import zgbsv as GBSV
 
 from ...bearings.excitation import excitation_attrs
 from ...errors import require
+from ...models.shaft_line import ShaftLine
 from ...solvers.waveform import fourier_coefficients
 from ...units import to_rpm
 from ..linear.peaks import peaks_near
+from ..linear.transfer_matrix import Chain
 
 OVERSAMPLING = 12  # θ samples per harmonic for the time-domain maximum (then refined by a parabola)
 
@@ -162,79 +164,117 @@ def periodic_maximum(values: np.ndarray, axis: int) -> np.ndarray:
     return np.where(curvature < 0, np.maximum(vertex, centre), centre)
 
 
-class _Speed:
-    r"""One speed's Hill system condensed on the modulated dofs S (module docstring of
-    :mod:`antiresonance.analysis.periodic.system`): the solves with the diagonal blocks
-    :math:`D_k = s_k^2 M + s_k\hat C_0 + \hat K_0` (banded LU) are cached per order k."""
+class _Speeds:
+    r"""The Hill systems of every speed, condensed on the modulated dofs S (module docstring of
+    :mod:`antiresonance.analysis.periodic.system`; S the dofs any speed's modulated matrices touch), solved for
+    all speeds at once.  The solves with the diagonal blocks :math:`D_k = s_k^2 M + s_k\hat C_0 + \hat K_0`,
+    :math:`s_k = i(\Omega + k\Omega_{ex})`, are cached per order k: for a shaft line by the batched
+    transfer-matrix sweep (:meth:`~antiresonance.analysis.linear.transfer_matrix.Chain.solve`, block-tridiagonal
+    over its stations, every speed in one sweep), for any other model by one banded LU per speed; the condensed
+    systems of all speeds are solved as one batch.  (One speed at a time, the solves and the condensed systems
+    were 40 % of a turbine ``design``.)"""
 
-    def __init__(self, system, excitation, speed: float, wave_harmonics: int, outputs: np.ndarray):
-        mass, damping, stiffness = system.matrices()
-        k_terms, wave_k, c_terms, wave_c = excitation.kernel_matrices(system)
-        touched = np.any(np.concatenate([k_terms, c_terms]) != 0, axis=(0, 1)) | \
-            np.any(np.concatenate([k_terms, c_terms]) != 0, axis=(0, 2))
-        self.modulated = np.flatnonzero(touched)
-        sub = np.ix_(self.modulated, self.modulated)
-        coefficients_k = np.array([fourier_coefficients(row, wave_harmonics) for row in wave_k])
-        coefficients_c = np.array([fourier_coefficients(row, wave_harmonics) for row in wave_c])
-        self.stiffness_h = np.einsum("jh,jab->hab", coefficients_k, k_terms[(slice(None),) + sub])
-        self.damping_h = np.einsum("jh,jab->hab", coefficients_c, c_terms[(slice(None),) + sub])
-        self.speed, self.omega_ex, self.outputs = speed, float(excitation.omega_ex), outputs
-        pattern = (mass != 0) | (damping != 0) | (stiffness != 0)
-        rows, cols = np.nonzero(pattern)
-        self.lower, self.upper = int(np.max(rows - cols, initial=0)), int(np.max(cols - rows, initial=0))
-        self.banded = [np.concatenate([np.zeros((self.lower, matrix.shape[0])), _banded(matrix, self.lower, self.upper)])
-                       for matrix in (mass, damping, stiffness)]  # LAPACK gbsv storage: l spare rows on top
-        self.force = system.unbalance * speed**2
+    def __init__(self, model, systems, excitation, speeds: np.ndarray, wave_harmonics: int, outputs: np.ndarray):
+        parts, forces, banded = [], [], []
+        self.chain = Chain.of(model) if isinstance(model, ShaftLine) else None
+        for system in systems:
+            k_terms, wave_k, c_terms, wave_c = excitation.kernel_matrices(system)
+            terms = np.concatenate([k_terms, c_terms])
+            touched = np.flatnonzero(np.any(terms != 0, axis=(0, 1)) | np.any(terms != 0, axis=(0, 2)))
+            sub = (slice(None),) + np.ix_(touched, touched)
+            coefficients_k = np.array([fourier_coefficients(row, wave_harmonics) for row in wave_k])
+            coefficients_c = np.array([fourier_coefficients(row, wave_harmonics) for row in wave_c])
+            parts.append((touched, np.einsum("jh,jab->hab", coefficients_k, k_terms[sub]),
+                          np.einsum("jh,jab->hab", coefficients_c, c_terms[sub])))
+            forces.append(system.unbalance)
+            if self.chain is None:
+                banded.append(_banded_matrices(system))
+        self.modulated = np.unique(np.concatenate([part[0] for part in parts])).astype(int)
+        m = self.modulated.size
+        self.stiffness_h = np.zeros((speeds.size, wave_harmonics, m, m), complex)
+        self.damping_h = np.zeros((speeds.size, wave_harmonics, m, m), complex)
+        for p, (touched, stiffness_h, damping_h) in enumerate(parts):
+            at = np.searchsorted(self.modulated, touched)
+            self.stiffness_h[p][:, at[:, None], at[None, :]] = stiffness_h
+            self.damping_h[p][:, at[:, None], at[None, :]] = damping_h
+        self.speeds, self.omega_ex, self.outputs = speeds, float(excitation.omega_ex), outputs
+        self.force = np.array(forces) * speeds[:, None] ** 2
+        self.banded = banded
         self.cache = {}
 
     def solves(self, k: int):
-        """(G_k = D_k⁻¹ restricted to S×S, D_k⁻¹ from S to the outputs, D_k⁻¹ f at S, at the outputs)."""
+        """(G_k = D_k⁻¹ restricted to S×S (P, m, m), D_k⁻¹ from S to the outputs (P, o, m), D_k⁻¹ f at S (P, m),
+        at the outputs (P, o)) at the P speeds."""
         if k not in self.cache:
-            mass, damping, stiffness = self.banded
-            s_k = 1j * (self.speed + k * self.omega_ex)
-            dynamic = s_k**2 * mass + s_k * damping + stiffness
-            n, m = dynamic.shape[1], self.modulated.size
-            rhs = np.zeros((n, m + 1), dtype=complex)
-            rhs[self.modulated, np.arange(m)] = 1.0
+            m, (points, n) = self.modulated.size, self.force.shape
+            rhs = np.zeros((points, n, m + 1), dtype=complex)
+            rhs[:, self.modulated, np.arange(m)] = 1.0
             if k == 0:
-                rhs[:, m] = self.force
-            *_, solved, info = GBSV(self.lower, self.upper, dynamic, rhs, overwrite_ab=True, overwrite_b=True)
-            require(info == 0, "speed", self.speed, f"the dynamic stiffness of order {k} is singular there")
-            self.cache[k] = (solved[self.modulated, :m], solved[self.outputs, :m], solved[self.modulated, m],
-                             solved[self.outputs, m])
+                rhs[:, :, m] = self.force
+            s_k = 1j * (self.speeds + k * self.omega_ex)
+            if self.chain is not None:
+                stations = self.chain.mass.shape[0]
+                solved = self.chain.solve(self.chain.point(s_k, self.speeds),
+                                          rhs.reshape(points, stations, 4, m + 1)).reshape(points, n, m + 1)
+            else:
+                solved = np.array([_banded_solve(band, s, b, speed, k)
+                                   for band, s, b, speed in zip(self.banded, s_k, rhs, self.speeds)])
+            self.cache[k] = (solved[:, self.modulated, :m], solved[:, self.outputs, :m],
+                             solved[:, self.modulated, m], solved[:, self.outputs, m])
         return self.cache[k]
 
     def coupling(self, harmonics: int) -> np.ndarray:
-        """B_kl = K̂_{k−l} + s_l Ĉ_{k−l} on S×S for k, l = −H..H, (2H+1, 2H+1, m, m); zero for k = l and
+        """B_kl = K̂_{k−l} + s_l Ĉ_{k−l} on S×S for k, l = −H..H, (P, 2H+1, 2H+1, m, m); zero for k = l and
         beyond the kept waveform harmonics."""
-        count, m = self.stiffness_h.shape[0], self.modulated.size
-        zero = np.zeros((1, m, m), complex)
-        stiffness = np.concatenate([self.stiffness_h[::-1].conj(), zero, self.stiffness_h])  # h = −Hw..Hw
-        damping = np.concatenate([self.damping_h[::-1].conj(), zero, self.damping_h])
+        points, count, m = self.stiffness_h.shape[0], self.stiffness_h.shape[1], self.modulated.size
+        zero = np.zeros((points, 1, m, m), complex)
+        stiffness = np.concatenate([self.stiffness_h[:, ::-1].conj(), zero, self.stiffness_h], axis=1)  # −Hw..Hw
+        damping = np.concatenate([self.damping_h[:, ::-1].conj(), zero, self.damping_h], axis=1)
         orders = np.arange(-harmonics, harmonics + 1)
         h = orders[:, None] - orders[None, :]
         inside = np.abs(h) <= count
         index = np.clip(h, -count, count) + count
-        s_l = 1j * (self.speed + orders * self.omega_ex)
-        blocks = stiffness[index] + s_l[None, :, None, None] * damping[index]
-        return np.where(inside[:, :, None, None], blocks, 0.0)
+        s_l = 1j * (self.speeds[:, None] + orders[None, :] * self.omega_ex)
+        blocks = stiffness[:, index] + s_l[:, None, :, None, None] * damping[:, index]
+        return np.where(inside[None, :, :, None, None], blocks, 0.0)
 
     def response(self, harmonics: int) -> np.ndarray:
-        """q_k at the outputs, (order, output dof) for k = −H..H."""
+        """q_k at the outputs, (speed, order, output dof) for k = −H..H."""
         orders = range(-harmonics, harmonics + 1)
-        m, size = self.modulated.size, 2 * harmonics + 1
-        coupling = self.coupling(harmonics)
+        points, m, size = self.speeds.size, self.modulated.size, 2 * harmonics + 1
         solves = [self.solves(k) for k in orders]
-        g = np.array([row[0] for row in solves])  # (size, m, m)
-        small = np.eye(size * m, dtype=complex) + np.einsum("kab,klbc->kalc", g, coupling).reshape(size * m,
-                                                                                                 size * m)
-        rhs = np.zeros(size * m, dtype=complex)
-        rhs[harmonics * m:(harmonics + 1) * m] = solves[harmonics][2]
-        y = np.linalg.solve(small, rhs).reshape(size, m) if m else np.zeros((size, 0), complex)
-        drive = np.einsum("klab,lb->ka", coupling, y)
-        out = -np.einsum("koa,ka->ko", np.array([row[1] for row in solves]), drive)
-        out[harmonics] += solves[harmonics][3]
+        out = np.zeros((points, size, self.outputs.size), dtype=complex)
+        out[:, harmonics] = solves[harmonics][3]
+        if not m:
+            return out
+        coupling = self.coupling(harmonics)
+        g = np.stack([row[0] for row in solves], axis=1)  # (P, size, m, m)
+        small = np.eye(size * m, dtype=complex) + np.einsum("pkab,pklbc->pkalc", g, coupling).reshape(
+            points, size * m, size * m)
+        rhs = np.zeros((points, size * m, 1), dtype=complex)
+        rhs[:, harmonics * m:(harmonics + 1) * m, 0] = solves[harmonics][2]
+        y = np.linalg.solve(small, rhs)[:, :, 0].reshape(points, size, m)
+        drive = np.einsum("pklab,plb->pka", coupling, y)
+        out -= np.einsum("pkoa,pka->pko", np.stack([row[1] for row in solves], axis=1), drive)
         return out
+
+
+def _banded_matrices(system) -> tuple[int, int, list[np.ndarray]]:
+    """(l, u, [M, C, K] in LAPACK gbsv storage, l spare rows on top) of a system's mean matrices."""
+    mass, damping, stiffness = system.matrices()
+    rows, cols = np.nonzero((mass != 0) | (damping != 0) | (stiffness != 0))
+    lower, upper = int(np.max(rows - cols, initial=0)), int(np.max(cols - rows, initial=0))
+    return lower, upper, [np.concatenate([np.zeros((lower, matrix.shape[0])), _banded(matrix, lower, upper)])
+                          for matrix in (mass, damping, stiffness)]
+
+
+def _banded_solve(banded, s_k: complex, rhs: np.ndarray, speed: float, k: int) -> np.ndarray:
+    """(s_k² M + s_k C + K)⁻¹ rhs by one banded LU (LAPACK gbsv)."""
+    lower, upper, (mass, damping, stiffness) = banded
+    *_, solved, info = GBSV(lower, upper, s_k**2 * mass + s_k * damping + stiffness, rhs, overwrite_ab=True,
+                            overwrite_b=False)
+    require(info == 0, "speed", speed, f"the dynamic stiffness of order {k} is singular there")
+    return solved
 
 
 def _banded(matrix: np.ndarray, lower: int, upper: int) -> np.ndarray:
@@ -250,9 +290,9 @@ def _banded(matrix: np.ndarray, lower: int, upper: int) -> np.ndarray:
     return out
 
 
-def _solve(points: list, harmonics: int, n_stations: int) -> np.ndarray:
+def _solve(points: _Speeds, harmonics: int, n_stations: int) -> np.ndarray:
     """q_k at the output stations, (speed, order, station, direction y|z), for H = ``harmonics``."""
-    return np.array([point.response(harmonics).reshape(2 * harmonics + 1, n_stations, 2) for point in points])
+    return points.response(harmonics).reshape(points.speeds.size, 2 * harmonics + 1, n_stations, 2)
 
 
 def harmonic_balance(model, excitation, speeds, control: HarmonicControl = HarmonicControl(),
@@ -266,11 +306,11 @@ def harmonic_balance(model, excitation, speeds, control: HarmonicControl = Harmo
     require(speeds.ndim == 1 and speeds.size >= 1 and np.all(np.isfinite(speeds)) and np.all(speeds >= 0),
             "speeds", speeds.tolist()[:4], "must be finite speeds ≥ 0 rad/s")
     shared = None if model.speed_dependent else model.system()
-    systems = [model.system(float(w)) if shared is None else shared for w in speeds]
-    stations = systems[0].stations
+    systems = (model.system(float(w)) if shared is None else shared for w in speeds)  # one at a time
+    stations = (shared or model.system(float(speeds[0]))).stations
     outputs = np.array([[st.iy, st.iz] for st in stations]).ravel()
     wave_harmonics = 2 * (control.harmonics if control.harmonics is not None else control.max_harmonics)
-    points = [_Speed(system, excitation, float(w), wave_harmonics, outputs) for system, w in zip(systems, speeds)]
+    points = _Speeds(model, systems, excitation, speeds, wave_harmonics, outputs)
     active = excitation.active
     if not active or control.harmonics is not None:
         h = 0 if not active else control.harmonics

@@ -25,7 +25,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from ..linear.stability import StabilityResult, bisect_onset, stability_threshold
-from .floquet import FloquetControl, floquet_basis, floquet_growth, mode_labels, reduced_basis
+from .floquet import FloquetControl, check_basis_at, floquet_basis, floquet_growth, mode_labels
 
 MERGE = 0.005  # resonance speeds within 0.5 % of the range of a checked speed are not checked again
 PARAMETRIC_GRID = 8  # uniform speeds of the Floquet check of a modulated system (plus its resonance speeds)
@@ -77,10 +77,12 @@ def speed_dependent(model) -> bool:
     return model.speed_dependent
 
 
-def _frequencies(system, n_modes, kind) -> tuple[np.ndarray, np.ndarray]:
-    """Damped frequencies (rad/s) and damping ratios of the oscillatory modes of the Floquet basis, ascending."""
-    basis = reduced_basis(system, n_modes, kind)
-    values = np.linalg.eigvals(basis.project(system.state_matrix()))
+def _frequencies(model, speed: float, n_modes, kind) -> tuple[np.ndarray, np.ndarray]:
+    """Damped frequencies (rad/s) and damping ratios of the oscillatory modes of the Floquet basis at ``speed``,
+    ascending."""
+    system = model.system(speed)
+    basis = check_basis_at(model, speed, system, n_modes, kind)
+    values = np.linalg.eigvals(basis.state_matrix(system))
     upper = values[(mode_labels(values) > 0) & (values.imag > 0)]
     upper = upper[np.argsort(upper.imag)]
     return upper.imag, -upper.real / np.abs(upper)
@@ -91,7 +93,7 @@ def resonance_speeds(model, omega_ex: float, speeds: np.ndarray, n_modes=None, k
     """Speeds in ``speeds``' range where n Ω_ex = ω_j(Ω) ± ω_k(Ω) (module docstring); ω on the ``speeds`` grid."""
     if not speed_dependent(model):
         return []
-    table = [_frequencies(model.system(float(s)), n_modes, kind)[0] for s in speeds]
+    table = [_frequencies(model, float(s), n_modes, kind)[0] for s in speeds]
     count = min(len(f) for f in table)
     omega = np.array([f[:count] for f in table])
     rows = []

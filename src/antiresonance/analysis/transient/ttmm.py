@@ -24,8 +24,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ...bearings.excitation import Excitation
-from ...errors import require
+from ...bearings.excitation import SAME, Excitation
+from ...errors import InputError, require
 from ...models.shaft_line import ShaftLine
 from ...solvers.step_rule import StepControl, step_rule
 from ...solvers.ttmm import TransferOperands, ttmm_chunk
@@ -36,31 +36,58 @@ from .driver import RunUpResult, integrate
 from .stepper import RunUp, Steady, forcing_frequencies
 
 
-def bearing_tables(line: ShaftLine) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(bearing index per station (N,), common speed grid (ns,), coefficients (nb, ns, 8)).
+def bearing_tables(line: ShaftLine, span: tuple[float, float] | None = None
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(table index per station (N,), common speed grid (ns,), coefficients (nt, ns, 8)).
 
-    The piecewise-linear tables are resampled on the union of their breakpoints, which is exact."""
+    The piecewise-linear tables (carried over ``span`` = the run's (start, end) rad/s where one extrapolates
+    linearly, :meth:`~antiresonance.models.shaft_line.StationBearing.table`) are resampled on the union of their
+    breakpoints, which is exact.  Tables 0..nb-1 are the bearings'; a seal is added to the table of the bearing
+    at its station, or is a table of its own after them (nt > nb) at a station without one."""
     bearing_of = -np.ones(line.n_stations, dtype=np.int64)
-    grid = np.unique(np.concatenate([b.speeds for b in line.bearings])) if line.bearings else np.zeros(1)
-    table = np.zeros((len(line.bearings), grid.size, 8))
+    rows = [b.table(span) for b in line.bearings] + [s.table(span) for s in line.seals]
+    grid = np.unique(np.concatenate([r[:, 0] for r in rows])) if rows else np.zeros(1)
+    tables = [np.column_stack([np.interp(grid, r[:, 0], r[:, c]) for c in range(1, 9)]) for r in rows]
+    table = tables[:len(line.bearings)]
     for j, bearing in enumerate(line.bearings):
         k = line.index(bearing.station)
         require(bearing_of[k] < 0, "bearing.station", bearing.station, "one bearing per station")
         bearing_of[k] = j
-        rows = bearing.table()
-        table[j] = np.column_stack([np.interp(grid, rows[:, 0], rows[:, c]) for c in range(1, 9)])
-    return bearing_of, grid, table
+    for seal, own in zip(line.seals, tables[len(line.bearings):]):
+        k = line.index(seal.station)
+        if bearing_of[k] >= 0:
+            table[bearing_of[k]] = table[bearing_of[k]] + own
+        else:
+            bearing_of[k] = len(table)
+            table.append(own)
+    return bearing_of, grid, np.array(table).reshape(len(table), grid.size, 8)
 
 
-def transfer_operands(line: ShaftLine, excitation: Excitation) -> TransferOperands:
-    """The :class:`TransferOperands` of ``line``: scaled segment blocks, station M and G, bearing tables,
-    waveforms and the unbalance u (real and imaginary parts, (N, 4))."""
+def transfer_operands(line: ShaftLine, excitation: Excitation,
+                      span: tuple[float, float] | None = None) -> TransferOperands:
+    """The :class:`TransferOperands` of ``line``: scaled segment blocks, station M and G (the seals' added mass
+    included), bearing and seal tables (:func:`bearing_tables`), waveforms and the unbalance u (real and imaginary
+    parts, (N, 4)).  A seal's own table has a still waveform (a seal is not modulated); a seal at a bearing's
+    station is refused when the bearings move (its coefficients would be modulated with the bearing's)."""
     chain = Chain.of(line)
-    bearing_of, grid, table = bearing_tables(line)
+    bearing_of, grid, table = bearing_tables(line, span)
     waves = excitation.coefficient_waves(len(line.bearings))
+    beside = [seal.name for seal in line.seals if any(b.station == seal.station for b in line.bearings)]
+    if beside and excitation.active:
+        raise InputError("seal", beside[0], "at a bearing's station: the TTMM run-up would modulate it with the "
+                                            "bearing's pads (run it with the bearings still, eps = 0, or move the "
+                                            "seal to a station of its own)")
+    extra = table.shape[0] - len(line.bearings)
+    wave_rows, row, scale, force = waves.waves, waves.row, waves.scale, waves.force
+    if extra:
+        still = wave_rows.shape[0]  # a zero-amplitude row: no variation
+        wave_rows = np.vstack([wave_rows, np.zeros((1, wave_rows.shape[1]))])
+        row = np.vstack([row, np.full((extra, 8), still, dtype=np.int64)])
+        scale = np.concatenate([scale, np.tile(SAME, (extra, 1, 1))]).astype(scale.dtype)
+        force = np.vstack([force, -np.ones((extra, 2), dtype=force.dtype)])
     u = line.unbalance_vector() / chain.scale[None, :]
-    return TransferOperands(chain.blocks, chain.mass, chain.gyro, bearing_of, grid, table, waves.waves, waves.row,
-                            waves.scale, waves.force, np.ascontiguousarray(u.real), np.ascontiguousarray(u.imag))
+    return TransferOperands(chain.blocks, chain.mass, chain.gyro, bearing_of, grid, table, wave_rows, row,
+                            scale, force, np.ascontiguousarray(u.real), np.ascontiguousarray(u.imag))
 
 
 @dataclass(frozen=True, eq=False)
@@ -142,7 +169,7 @@ class TransferNewmark:
 
     def start(self, excitation, runup: RunUp, h: float, initial_state_=None) -> tuple[TransferState, float]:
         require(initial_state_ is None, "initial_state", "given", "the TTMM run-up starts at rest")
-        operands = transfer_operands(self.line, excitation)
+        operands = transfer_operands(self.line, excitation, (runup.speed_start, runup.speed_end))
         q, v, a = initial_state(operands, runup)
         return TransferState(q, v, a, operands, runup, excitation.omega_ex, h), 0.0
 
