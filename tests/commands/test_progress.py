@@ -111,3 +111,48 @@ def test_design_names_its_stages_to_the_callback():
             assert fractions == []
         else:
             assert fractions and fractions[-1] == pytest.approx(1.0) and np.all(np.diff(fractions) >= 0), name
+
+
+def test_campbell_tells_its_progress_speed_by_speed():
+    """``campbell`` and ``response`` (its Campbell pass) show progress: the fraction rises with each speed
+    tracked, to 1."""
+    from antiresonance.analysis.linear.campbell import campbell
+    from antiresonance.io.model_file import load_model
+
+    fractions = []
+    campbell(load_model("examples/ross_tutorial.toml").model, np.linspace(0.0, 1200.0, 9), 4,
+             progress=fractions.append)
+    assert fractions == pytest.approx([k / 9 for k in range(2, 10)])
+
+
+def test_response_stages_reach_a_terminal():
+    """On a terminal (a pseudo-terminal here) ``response`` names its stages; ``--no-progress`` silences them."""
+    import os
+    import pty
+    import subprocess
+    import sys
+
+    command = [sys.executable, "-m", "antiresonance.cli", "response", "examples/ross_tutorial.toml", "--speeds",
+               "0:1200:40", "--json"]
+    for extra, shown in (([], True), (["--no-progress"], False)):
+        main, secondary = pty.openpty()
+        process = subprocess.Popen(command + extra, stdout=subprocess.DEVNULL, stderr=secondary)
+        os.close(secondary)
+        text = b""
+        try:
+            while True:  # read as it comes: a full pseudo-terminal buffer would block the command
+                try:
+                    chunk = os.read(main, 65536)
+                except OSError:  # the command ended and closed its end
+                    break
+                if not chunk:
+                    break
+                text += chunk
+            code = process.wait(timeout=300)
+        finally:
+            os.close(main)
+            if process.poll() is None:
+                process.kill()
+        assert code in (0, 1)
+        words = text.decode(errors="replace")
+        assert ("response: Campbell pass" in words and "response: stability" in words) == shown, words[-500:]

@@ -16,6 +16,7 @@ def register(subparsers) -> None:
     parser.add_argument("--harmonics", default="1", metavar="H,H,…",
                         help="excitation orders whose crossings are critical speeds (default 1; e.g. 0.5,1,2)")
     parser.add_argument("--figure", metavar="FILE.png", help="write the Campbell diagram")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(handler=run)
 
 
@@ -49,14 +50,15 @@ def critical_table(rows, unit) -> str:
 def run(args) -> int:
     from ..analysis.linear.campbell import campbell
     from ..errors import InputError
-    from .common import emit, load
+    from .common import emit, load, progress_bar
     from .speed_options import operating_range, speed_grid, unit
 
     if args.modes < 1 or args.modes > 200:
         raise InputError("--modes", args.modes, "must be an integer in [1, 200]")
     spec = load(args)
     speeds = speed_grid(args, spec)
-    result = campbell(spec.model, speeds, args.modes, harmonics(args.harmonics))
+    with progress_bar("campbell: modes tracked over speed", not args.no_progress) as bar:
+        result = campbell(spec.model, speeds, args.modes, harmonics(args.harmonics), bar)
     shown = unit(args, spec)
     human = (f"Campbell diagram, {speeds.size} speeds {speeds[0]:.1f}–{speeds[-1]:.1f} rad/s, "
              f"{result.eigenvalues.shape[1]} modes ({result.method} eigensolution)\ncritical speeds:\n"

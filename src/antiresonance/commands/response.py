@@ -4,7 +4,7 @@ active (ε > 0, Ω_ex > 0) also the harmonic-balance response of the time-period
 
 from __future__ import annotations
 
-from .common import add_model_arguments, emit, load, peak_table
+from .common import add_model_arguments, emit, load, peak_table, progress_bar
 from .speed_options import add_operating_argument, parse_grid
 
 
@@ -17,6 +17,7 @@ def register(subparsers) -> None:
     add_operating_argument(parser)
     add_probes_argument(parser)
     parser.add_argument("--figure", metavar="FILE.png", help="write the Bode (amplitude, phase) and polar plots")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(handler=run)
 
 
@@ -38,10 +39,10 @@ def probes_of(args, spec):
     return parse_probes(args.probes, [s.name for s in spec.model.stations])
 
 
-def assess(spec, speeds, operating, probes=None):
+def assess(spec, speeds, operating, probes=None, bar=None):
     """The steady response over ``speeds``, the Campbell result, the API 684 rows per probe (when an operating
     range is known; ``probes`` None: each output station's y, z and r) and the stability over the range (with the
-    Floquet verdict when the bearings are modulated)."""
+    Floquet verdict when the bearings are modulated); ``bar``: a progress display told each stage."""
     import numpy as np
 
     from ..analysis.linear.api684 import probe_assessment
@@ -49,11 +50,18 @@ def assess(spec, speeds, operating, probes=None):
     from ..analysis.methods import station_response, steady_response
     from ..analysis.periodic.range_stability import modulated_stability_threshold
 
+    def stage(name):
+        if bar is not None:
+            bar.stage(name)
+
     grid = np.linspace(speeds[0], speeds[-1], 40)
-    diagram = campbell(spec.model, grid, 8)
+    stage("Campbell pass")
+    diagram = campbell(spec.model, grid, 8, progress=bar)
+    stage("steady response and API 684")
     result = steady_response(spec.model, speeds)
     api = (probe_assessment(result, lambda at: station_response(spec.model, at), operating, probes)
            if operating else [])
+    stage("stability" + (" (Floquet)" if spec.excitation.active else ""))
     stability = modulated_stability_threshold(spec.model, grid, 8, operating, spec.excitation)
     return result, diagram, api, stability
 
@@ -83,7 +91,15 @@ def run(args) -> int:
               np.linspace(spec.runup.speed_start, spec.runup.speed_end, spec.response_points))
     operating = operating_range(args, spec)
     probes = probes_of(args, spec)
-    result, diagram, api, stability = assess(spec, speeds, operating, probes)
+    with progress_bar("response", not args.no_progress) as bar:
+        result, diagram, api, stability = assess(spec, speeds, operating, probes, bar)
+        balance = None
+        if spec.excitation.active:  # the time-periodic system: harmonic balance with its sidebands
+            from ..analysis.periodic.harmonic_balance import harmonic_balance
+
+            if bar is not None:
+                bar.stage("harmonic balance")
+            balance = harmonic_balance(spec.model, spec.excitation, speeds)
     summary = result.to_dict()
     dataset = result.to_xarray() if args.out else None  # xarray only for the NetCDF file (0.6 s to import)
     summary["stable"] = stability.stable
@@ -98,10 +114,7 @@ def run(args) -> int:
     else:
         human += "\nAPI 684: no operating range ([operating] in the model file or --operating-range)"
     human += f"\n{stability.message()}\nstable: {stability.stable}"
-    if spec.excitation.active:  # the time-periodic system: harmonic balance with its sidebands
-        from ..analysis.periodic.harmonic_balance import harmonic_balance
-
-        balance = harmonic_balance(spec.model, spec.excitation, speeds)
+    if balance is not None:
         summary["harmonic_balance"] = balance.to_dict()
         if args.out:
             import xarray as xr

@@ -117,12 +117,15 @@ def _next(model, previous: DampedModes, speed_from: float, speed: float, carried
     return _reordered(current, np.concatenate([order, rest]).astype(int))
 
 
-def tracked_modes(model, speeds: np.ndarray, count: int) -> list[DampedModes]:
-    """The modes at each speed, columns in the tracked order (``count`` + :data:`SPARE` carried)."""
+def tracked_modes(model, speeds: np.ndarray, count: int, progress=None) -> list[DampedModes]:
+    """The modes at each speed, columns in the tracked order (``count`` + :data:`SPARE` carried);
+    ``progress(fraction)`` told after each speed."""
     carried = count + SPARE
     found = [modes_at(model, float(speeds[0]), carried)]
     for before, speed in zip(speeds[:-1], speeds[1:]):
         found.append(_next(model, found[-1], float(before), float(speed), carried, count))
+        if progress is not None:
+            progress(len(found) / speeds.size)
     return found
 
 
@@ -187,11 +190,12 @@ def critical_speeds(model, speeds: np.ndarray, found: list[DampedModes], count: 
     return sorted(rows, key=lambda row: (row["speed_rad_s"], row["harmonic"]))
 
 
-def campbell(model, speeds, n_modes: int = 8, harmonics=(1.0,)) -> CampbellResult:
+def campbell(model, speeds, n_modes: int = 8, harmonics=(1.0,), progress=None) -> CampbellResult:
     """Campbell diagram of ``model`` over ``speeds`` (rad/s, ascending): the lowest ``n_modes`` modes tracked
-    by shape, their whirl, and the critical speeds of each harmonic (module docstring)."""
+    by shape, their whirl, and the critical speeds of each harmonic (module docstring); ``progress(fraction)``
+    told as the speeds are tracked."""
     speeds = np.asarray(speeds, dtype=float)
-    found = tracked_modes(model, speeds, n_modes)
+    found = tracked_modes(model, speeds, n_modes, progress)
     count = min(n_modes, min(f.eigenvalues.size for f in found))
     eigenvalues = np.array([f.eigenvalues[:count] for f in found])
     whirl = np.array([f.whirl[:count] for f in found], dtype=object)
