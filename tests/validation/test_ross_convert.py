@@ -95,12 +95,15 @@ def compressor():
 @pytest.mark.parametrize("speed", sorted(REFERENCE["speeds_rad_s"], key=float))
 def test_converted_compressor_modes_match_ross31(compressor, speed):
     """The 10 lowest lateral modes at 500, 800 and 1100 rad/s: wd within 0.2 % (measured ≤ 0.15 %), log dec
-    within 2 % (measured ≤ 1.3 %, the largest on the 511 rad/s mode at 500 rad/s, whose log dec is 23)."""
+    within 2 % (measured ≤ 1.3 %, the largest on the 511 rad/s mode at 500 rad/s, whose log dec is 23), and the
+    stability margin, the least log dec, within 0.2 % (measured ≤ 0.05 %: 0.6620 / 0.6681 / 0.5989 against
+    ROSS's 0.6618 / 0.6679 / 0.5990)."""
     ross = REFERENCE["speeds_rad_s"][speed]
     wd_ross, log_dec_ross = np.array(ross["wd_rad_s"][:MODES]), np.array(ross["log_dec"][:MODES])
     wd, log_dec = lateral_modes(compressor, float(speed), MODES)
     assert np.max(np.abs(wd / wd_ross - 1)) < 2e-3
     assert np.max(np.abs(log_dec / log_dec_ross - 1)) < 2e-2
+    assert np.min(log_dec) == pytest.approx(np.min(log_dec_ross), rel=2e-3)
     assert np.all(log_dec > 0)  # stable at each speed, as in ROSS
 
 
