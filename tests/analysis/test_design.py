@@ -217,3 +217,27 @@ def test_recommend_checks_the_whole_range(jeffcott, objective):
         best = min(accepted, key=lambda row: row["operating_max_m"])
         assert design["eps"] == best["eps"]
         assert abs(design["omega_ex_rad_s"] - best["omega_ex_rad_s"]) <= 4.0 * OMEGA0 / 16  # refined within a step
+
+
+def test_a_stop_during_the_verification_ends_both_run_ups(jeffcott):
+    """The unmodulated and the design run-up run side by side (the second in a thread): Ctrl-C in one ends the
+    other at its next chunk, instead of after its whole run, and no thread is left behind."""
+    import threading
+
+    system, excitation = jeffcott
+    problem = DesignProblem(system, excitation, runup=SHORT_RUNUP)
+    calls, stage = [], []
+
+    def progress(fraction):
+        calls.append(fraction)
+        main = threading.current_thread() is threading.main_thread()  # where a signal arrives
+        if main and stage and stage[-1].startswith("verifying") and fraction > 0.05:
+            raise KeyboardInterrupt
+
+    before = threading.active_count()
+    with pytest.raises(KeyboardInterrupt):
+        recommend(problem, Constraints(4.0 * OMEGA0, 8.0 * OMEGA0, 0.8), n_omega_ex=9, n_eps=2, progress=progress,
+                  stage=stage.append)
+    assert stage[-1].startswith("verifying by run-up")
+    assert threading.active_count() == before
+    assert calls[-1] < 0.5  # neither run-up ran on to its end

@@ -99,7 +99,7 @@ def _derivative(x, k_ptr, k_col, kv, c_ptr, c_col, cv, force, out):
         out[n + i] = s_k + s_c
 
 
-@njit(cache=True, fastmath={"contract"})
+@njit(cache=True, nogil=True, fastmath={"contract"})  # nogil: run-ups side by side in threads
 def runup_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, x, phasors, rec):
     """Advance the run-up from step ``step_begin`` to ``step_end`` (exclusive); see module docstring.
 

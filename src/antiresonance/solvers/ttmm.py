@@ -122,7 +122,7 @@ def _interpolate(table_speeds, table, speed, out):
                 out[b, c] = (1.0 - f) * table[b, j, c] + f * table[b, j + 1, c]
 
 
-@njit(cache=True, fastmath={"contract"})
+@njit(cache=True, nogil=True, fastmath={"contract"})  # nogil: run-ups side by side in threads
 def ttmm_chunk(ops, omega_start, accel, omega_ex, h, step_begin, step_end, q, v, a, rec):
     """Advance the Newmark/transfer-matrix run-up over steps ``[step_begin, step_end)``.
 

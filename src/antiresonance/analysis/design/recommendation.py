@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import functools
 import math
+import threading
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -23,6 +25,10 @@ from ..periodic.harmonic_balance import harmonic_balance
 from .constraints import verify_design
 from .maps import DesignProblem, at_depth, floquet_map, runup_point
 from .rules import rule_frequencies
+
+
+class _Stopped(Exception):
+    """Ends a verification run-up whose partner failed or was interrupted (its result is never read)."""
 
 
 def _refine(function, grid: np.ndarray) -> tuple[float, float]:
@@ -264,16 +270,30 @@ def recommend(problem: DesignProblem, constraints: Constraints, n_omega_ex: int 
     chosen = chosen.at_frequency(omega_ex)
     exponents = floquet(system, chosen, control, n_modes, speed, mode=mode)
 
-    def half(k):
-        return None if progress is None else (lambda fraction: progress(0.5 * (k + fraction)))
+    done, stop = [0.0, 0.0], threading.Event()
+
+    def told(k):  # between two chunks of run-up k: its share of the progress, and where a stop ends it
+        def tell(fraction):
+            if stop.is_set():
+                raise _Stopped
+            done[k] = fraction
+            if progress is not None:
+                progress(0.5 * (done[0] + done[1]))
+        return tell
 
     def verify(law, k):
         return runup_point(problem.model, law, problem.runup, problem.control, problem.output,
-                           problem.operating_max, critical=speed, progress=half(k))
+                           problem.operating_max, critical=speed, progress=told(k))
 
     begin(STAGES[3])
-    reference = verify(excitation.scaled(0.0), 0)
-    verified = verify(chosen, 1)
+    with ThreadPoolExecutor(1) as other:  # the two run-ups side by side: their kernels release the GIL
+        unmodulated = other.submit(verify, excitation.scaled(0.0), 0)
+        try:
+            verified = verify(chosen, 1)
+            reference = unmodulated.result()
+        except BaseException:  # Ctrl-C, an error: the other run-up stops at its next chunk, not at its end
+            stop.set()
+            raise
     reduction = 1 - verified["peak_first_critical"] / reference["peak_first_critical"]
     return {"omega_ex_rad_s": omega_ex, "eps": eps, "eps_c": chosen.eps_damping,
             "floquet": {"decay_rate_per_s": exponents.decay_rate_of(mode),
