@@ -55,12 +55,14 @@ class Bearing(Protocol):
 
 def coefficients_over(bearing: Bearing, speeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(K (m, 2, 2), C (m, 2, 2)) of ``bearing`` at each of ``speeds`` rad/s: one vectorised interpolation for a
-    table (:meth:`~antiresonance.bearings.speed_table.SpeedTable.rows`, after the range check of
-    ``coefficients``), else ``coefficients`` at each speed."""
+    table (:meth:`~antiresonance.bearings.speed_table.SpeedTable.rows`, on its ``speed_range``: a speed outside
+    gets ``coefficients``' own error), else ``coefficients`` at each speed."""
     speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
     if hasattr(bearing, "rows") and speeds.size:
-        bearing.coefficients(float(np.min(speeds)))  # the range checks of the slowest and fastest speeds
-        bearing.coefficients(float(np.max(speeds)))
+        low, high = bearing.speed_range
+        outside = ~(np.isfinite(speeds) & (speeds >= low) & (speeds <= high))
+        if outside.any():
+            bearing.coefficients(float(speeds[outside][0]))  # raises the InputError naming the bearing and range
         rows = bearing.rows(speeds)
         return rows[:, :4].reshape(-1, 2, 2), rows[:, 4:].reshape(-1, 2, 2)
     pairs = [bearing.coefficients(float(w)) for w in speeds]

@@ -101,7 +101,6 @@ def run(args) -> int:
                 bar.stage("harmonic balance")
             balance = harmonic_balance(spec.model, spec.excitation, speeds)
     summary = result.to_dict()
-    dataset = result.to_xarray() if args.out else None  # xarray only for the NetCDF file (0.6 s to import)
     summary["stable"] = stability.stable
     summary["api684"] = api
     summary["operating_range_rad_s"] = list(operating) if operating else None
@@ -116,11 +115,6 @@ def run(args) -> int:
     human += f"\n{stability.message()}\nstable: {stability.stable}"
     if balance is not None:
         summary["harmonic_balance"] = balance.to_dict()
-        if args.out:
-            import xarray as xr
-
-            dataset = xr.merge([dataset, balance.to_xarray()], compat="override", join="exact",
-                               combine_attrs="override")
         human += (f"\n\nwith the excitation (harmonic balance, H = {balance.convergence['harmonics']}, "
                   f"{balance.status}): time-domain maximum\n" + peak_table(balance.peaks))
         if not stability.parametric.stable:  # a steady periodic response that the growing motion never reaches
@@ -132,6 +126,14 @@ def run(args) -> int:
         write_response_figure(result, diagram, args.figure, unit(args, spec),
                               f"steady unbalance response: {spec.source['model'].get('name', '')} ({args.model})",
                               probes, operating)
+    def dataset():  # only for --out: the steady response, with the harmonic balance when there is one
+        if balance is None:
+            return result.to_xarray()
+        import xarray as xr
+
+        return xr.merge([result.to_xarray(), balance.to_xarray()], compat="override", join="exact",
+                        combine_attrs="override")
+
     emit(args, summary, dataset, spec, human, result.parameters)
     return verdict_status(stability, api)
 

@@ -453,25 +453,20 @@ class ShaftLine:
 
     def bearing_blocks(self, speed: float, seals: bool = True) -> tuple[np.ndarray, np.ndarray]:
         """Per-station 4×4 stiffness and damping of the bearings and (``seals``) the seals at ``speed`` rad/s,
-        (N, 4, 4) each: what a station adds to the shaft beside its inertia."""
-        k_blocks = np.zeros((self.n_stations, 4, 4))
-        c_blocks = np.zeros((self.n_stations, 4, 4))
-        for element in (*self.bearings, *(self.seals if seals else ())):
-            k, c = element.at(speed)
-            s = self.index(element.station)
-            k_blocks[s, :2, :2] += k
-            c_blocks[s, :2, :2] += c
-        return k_blocks, c_blocks
+        (N, 4, 4) each: what a station adds to the shaft beside its inertia (:meth:`bearing_blocks_over` at one
+        speed)."""
+        k_blocks, c_blocks = self.bearing_blocks_over([speed], seals)
+        return k_blocks[0], c_blocks[0]
 
-    def bearing_blocks_over(self, speeds: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`bearing_blocks` (seals included) at each of ``speeds`` rad/s, (m, N, 4, 4) each: one vectorised
-        table interpolation per bearing (the transfer-matrix sweep of 1001 speeds on ROSS's compressor spent 3 s
+    def bearing_blocks_over(self, speeds: np.ndarray, seals: bool = True) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`bearing_blocks` at each of ``speeds`` rad/s, (m, N, 4, 4) each: one vectorised table
+        interpolation per bearing (the transfer-matrix sweep of 1001 speeds on ROSS's compressor spent 3 s
         interpolating the 14 tables one speed at a time)."""
         speeds = np.atleast_1d(np.asarray(speeds, dtype=float))
         k_blocks = np.zeros((speeds.size, self.n_stations, 4, 4))
         c_blocks = np.zeros((speeds.size, self.n_stations, 4, 4))
         for station, element in [(b.station, b.bearing) for b in self.bearings] + \
-                [(s.station, s.coefficients) for s in self.seals]:
+                [(s.station, s.coefficients) for s in (self.seals if seals else ())]:
             k, c = coefficients_over(element, speeds)
             s = self.index(station)
             k_blocks[:, s, :2, :2] += k

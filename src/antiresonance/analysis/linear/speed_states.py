@@ -13,7 +13,9 @@ it every call solves, as before.
 
 The model is held with its solutions, so the key's ``id`` is never reused for another model while the store
 lives; models are frozen, so a kept solution cannot go stale.  At most :data:`LIMIT` solutions are kept
-(least recently used dropped first): a 1768-state model's 20 modes are about 0.6 MB.
+(least recently used dropped first): a 1768-state model's 20 modes are about 0.6 MB.  The module imports only
+the standard library until a solve is asked: the CLI enters the block for every command (``convert`` and
+``schema`` need no eigensolver).
 """
 
 from __future__ import annotations
@@ -21,10 +23,12 @@ from __future__ import annotations
 from collections import OrderedDict
 from contextlib import contextmanager
 from contextvars import ContextVar
+from typing import TYPE_CHECKING
 
-import numpy as np
+if TYPE_CHECKING:
+    import numpy as np
 
-from .eigen import DampedModes, damped_modes
+    from .eigen import DampedModes
 
 LIMIT = 512
 
@@ -63,6 +67,8 @@ def shared_speed_states():
 def modes_at(model, speed: float, count: int, start: np.ndarray | None = None) -> DampedModes:
     """:func:`~antiresonance.analysis.linear.eigen.damped_modes` of ``model.system(speed)``, the lowest
     ``count`` oscillatory modes (``start``: the warm start of a solve, unused when a kept solution serves)."""
+    from .eigen import damped_modes
+
     speed = float(speed)
     store = _STORE.get()
     key = ("modes", id(model), speed)
@@ -91,6 +97,8 @@ def kept(what: str, model, speed: float, compute, *details):
 
 def lowest(modes: DampedModes, count: int) -> DampedModes:
     """The lowest ``count`` modes of ``modes`` (ascending in damped frequency already)."""
+    from .eigen import DampedModes
+
     if modes.eigenvalues.size <= count:
         return modes
     return DampedModes(modes.eigenvalues[:count], modes.shapes[:, :count], modes.whirl[:count],
