@@ -8,8 +8,9 @@ process, each after a warm-up run (compiled kernels and the film table's cache i
 * the same model with the film linearised at each speed (``film = "linear"``, the comparison law);
 * the nonlinear Reynolds film from its table (``film = "nonlinear"``);
 
-and prints the time per step of each, the ratios nonlinear/linear per step and per run, and the table build time
-(uncached).
+and prints the time per step of each, the ratios nonlinear/linear per run (against the same film linearised at
+each speed, which takes the same step, and against the assembled constant-coefficient run, whose step is set by
+the coefficients at 235 rad/s and is about twice as long), and the table build time (uncached).
 
 Run: ``PYTHONPATH=src python benchmarks/film_runup.py``.
 """
@@ -57,10 +58,11 @@ def main() -> None:
     base = rows["assembled linear (constant K, C)"][0]
     for name, (seconds, steps) in rows.items():
         print(f"{name:34s} {seconds * 1e6:8.3f} µs/step  ({steps} steps)  ×{seconds / base:.2f}")
-    print(f"nonlinear / film-linear: ×{rows['film = nonlinear'][0] / rows['film = linear'][0]:.2f} per step")
-    (t_lin, n_lin), (t_nl, n_nl) = rows["assembled linear (constant K, C)"], rows["film = nonlinear"]
+    (t_lin, n_lin), (t_fl, n_fl), (t_nl, n_nl) = (rows[k] for k in ("assembled linear (constant K, C)",
+                                                                     "film = linear", "film = nonlinear"))
+    print(f"whole run, nonlinear / film linearised (the same model, the same step): ×{t_nl * n_nl / (t_fl * n_fl):.2f}")
     print(f"whole run, nonlinear / assembled linear: ×{t_nl * n_nl / (t_lin * n_lin):.2f} (the film's own stable "
-          "step is shorter)")
+          "step is shorter: its low-speed stiffness)")
     print(f"film table build (uncached): {build:.1f} s")
 
 

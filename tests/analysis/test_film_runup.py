@@ -13,6 +13,7 @@ from antiresonance.analysis.transient.stepper import RunUp
 from antiresonance.bearings.excitation import Excitation
 from antiresonance.errors import InputError
 from antiresonance.io.model_file import load_model
+from antiresonance.solvers.step_rule import StepControl
 
 EXAMPLE = Path(__file__).parents[2] / "examples" / "jeffcott_film.toml"
 
@@ -75,9 +76,108 @@ def test_moving_pads_force_the_journal_at_the_pad_frequency(spec, table):
     assert 1e-7 < float(np.max(journal)) < c
 
 
+def _held(stepper, model, runup):
+    """``stepper`` with its linearised films' K, C held at the Jeffcott file's constant coefficients (the cached
+    equilibria kept), so that its linear law is the assembled Jeffcott rotor's."""
+    from dataclasses import replace
+
+    lin = stepper.linearised(runup)
+    held = replace(lin, k=np.broadcast_to(model.bearing.stiffness, lin.k.shape).copy(),
+                   c=np.broadcast_to(model.bearing.damping, lin.c.shape).copy())
+    stepper._cache[(runup.speed_start, runup.speed_end)] = held
+    return stepper
+
+
+def _top(result, dof):
+    return float(np.max(result.curves()[dof]))
+
+
+def test_sine_law_on_the_film_is_the_papers_law(spec, table):
+    """ε = 0.4 at Ω_ex = 400 rad/s on the film's dynamic force, 150-300 rad/s.  The linear law with K, C held
+    at the file's constant coefficients against the assembled Jeffcott RK4 run-up with the same
+    ``Excitation`` (an independent kernel): largest disc and journal orbits within 0.7 % (measured 0.08 % and
+    0.45 %: the film run starts at the static equilibrium, the assembled one at rest).  The linear pad-motion
+    model given K(τ), C(τ) = (1 + 0.4 sin τ) K, C is the same run (at the same step) to rounding.  On the nonlinear film at a
+    quarter of the file's unbalance (δ = 0.25 µm) the sine law gives the linear law's peaks within 1 %
+    (measured disc 0.35 %, journal 0.67 %; at δ = 1 µm the journal's differ by 2.0 %: the film's nonlinearity,
+    falling with the orbit), and the modulation is felt: the journal's peak rises by more than 10 % over the
+    unmodulated run (measured 24 %)."""
+    from dataclasses import replace
+
+    from antiresonance.analysis.transient.runup import run_up
+    from antiresonance.bearings.pad_motion import pad_motion
+    from antiresonance.bearings.reynolds import FilmModel
+
+    model, runup, sine = spec.model, RunUp(150.0, 300.0, 20.0), Excitation(0.4, 400.0)
+    film = _held(film_stepper(model, sine, "linear", table), model, runup)
+    assert film.parameters["film_modulation"].startswith("sine law")
+    on_film = film_run_up(film, runup)
+    assembled = run_up(model.system(), sine, runup)
+    assert on_film.film["modulation"] == "sine law"
+    for dof in ("disc_r", "journal_r"):
+        assert _top(on_film, dof) == pytest.approx(_top(assembled, dof), rel=0.007), dof
+    motion = pad_motion(FilmModel(*model.film.geometry()), 235.0, model.bearing_load(), 0.05, 400.0)
+    wave = (1 + 0.4 * np.sin(motion.phase))[:, None, None]
+    as_sine = replace(motion, stiffness=wave * model.bearing.stiffness, damping=wave * model.bearing.damping,
+                      force=np.zeros_like(motion.force))
+    pads = film.with_linear_pad_motion([as_sine])
+    assert pads.omega_ex == 400.0
+    by_pads = film_run_up(pads, runup, StepControl(step=on_film.step))  # the same step: their rules sample apart
+    assert by_pads.film["modulation"] == "linear pad motion"
+    for dof in ("disc_r", "journal_r"):
+        assert _top(by_pads, dof) == pytest.approx(_top(on_film, dof), rel=1e-9), dof
+
+    narrow, small = RunUp(120.0, 330.0, 20.0), replace(model, unbalance_eccentricity=0.25e-6)
+    linear, nonlinear, plain = (film_run_up(film_stepper(small, e, law, table), narrow)
+                                for e, law in ((sine, "linear"), (sine, "nonlinear"), (Excitation(), "nonlinear")))
+    for dof in ("disc_r", "journal_r"):
+        assert _top(nonlinear, dof) == pytest.approx(_top(linear, dof), rel=0.01), dof
+    assert _top(nonlinear, "journal_r") > 1.1 * _top(plain, "journal_r")
+
+
+def test_linear_pad_motion_force_is_the_steady_forced_response(spec, table):
+    """The linear law's induced force alone (no unbalance, no coefficient variation, K and C held at the file's
+    constant coefficients), the pads at 0° and 90° moving by 0.01 c at 700 rad/s: over the last 0.2 s the motion
+    of disc and journals is the steady response to the force's harmonics, Σ_h H(hΩ_ex) F_h: its half
+    peak-to-peak within 1 % in every dof (measured ≤ 0.4 %; the mean differs by the journal's lag behind its
+    equilibrium as that drifts with speed, 1-3e-8 m)."""
+    from dataclasses import replace
+
+    from antiresonance.bearings.pad_motion import pad_motion
+    from antiresonance.bearings.reynolds import FilmModel
+
+    model = replace(spec.model, unbalance_eccentricity=0.0)
+    runup, omega_ex = RunUp(150.0, 200.0, 20.0), 700.0
+    motion = pad_motion(FilmModel(*model.film.geometry()), 175.0, model.bearing_load(), 0.01, omega_ex,
+                        pad_phases=np.radians([0.0, 90.0]))
+    rest = np.zeros_like(motion.stiffness) + motion.stiffness.mean(axis=0)
+    forcing = replace(motion, stiffness=rest, damping=np.zeros_like(motion.damping) + motion.damping.mean(axis=0))
+    stepper = _held(film_stepper(model, Excitation(), "linear", table), model, runup).with_linear_pad_motion([forcing])
+    run = film_run_up(stepper, runup, history_interval=1e-4)
+    assert run.stable and run.film["modulation"] == "linear pad motion"
+    mass, damping, stiffness = model.system().matrices()
+    t = run.history_time[-2000:]
+    x = np.zeros((4, t.size))
+    a, b = motion.harmonics(motion.force, 4)
+    for h in range(4):
+        w = (h + 1) * omega_ex
+        force = np.zeros(4, dtype=complex)
+        force[2:] = 2 * (a[h] - 1j * b[h])  # the journal slot counts its two bearings
+        x += (np.linalg.solve(stiffness - w ** 2 * mass + 1j * w * damping, force)[:, None] * np.exp(1j * w * t)).real
+    recorded = run.history[-2000:].T
+    np.testing.assert_allclose(np.ptp(recorded, axis=1), np.ptp(x, axis=1), rtol=0.01)
+
+
 def test_refusals_name_the_field(spec, table):
-    with pytest.raises(InputError, match="excitation.eps"):
-        film_stepper(spec.model, Excitation(0.3, 1000.0), "nonlinear", table)
+    from dataclasses import replace
+
+    with pytest.raises(InputError, match="excitation.waveform"):
+        film_stepper(spec.model, Excitation(0.3, 1000.0, waveform="square"), "nonlinear", table)
+    moving = replace(spec.model, film=replace(spec.model.film, pad_amplitude=1e-6))
+    with pytest.raises(InputError, match="pad_amplitude"):
+        film_stepper(moving, Excitation(0.3, 1000.0), "nonlinear", table)
+    with pytest.raises(InputError, match="runup.film"):
+        film_run_up(film_stepper(moving, Excitation(0.0, 1000.0), "linear", table), RunUp(150.0, 160.0, 20.0))
     with pytest.raises(InputError, match="speed_start"):
         film_run_up(film_stepper(spec.model, spec.excitation, "nonlinear", table), RunUp(0.0, 100.0, 20.0))
     from dataclasses import replace

@@ -44,17 +44,39 @@ def test_force_scales_with_the_right_hand_side():
 
 def test_three_arc_table_against_direct_solves(three_arc):
     """200 random states (|e| ≤ 0.95 c, |ė| ≤ 0.5 cω, pads ±0.1 c at rates ±0.1 cω), error measured in units of
-    max(1 % W, 2 % |F|).  Measured at the default resolution (32 × 96 × 128) on four geometries, 400 states each
-    (seed 7): 399-400 within 1 unit, the worst 0.76-1.09 units; with another seed one 2-arc state at 2.9 units
-    (ε 0.90).  The worst states all lie near contact (ε > 0.85), where the active film changes shape.  Here:
-    every state within 1 unit, median relative error < 3e-4."""
+    max(1 % W, 2 % |F|): every state within 1 unit, median relative error < 3e-4 (the other geometries, measured
+    at the default resolution, are in the next test's docstring)."""
     report = film_table.accuracy(three_arc, 26000.0, 700.0, count=200, seed=3)
     assert report["states"] == 200
     assert report["passed"] == 200
     assert report["median_relative_error"] < 3e-4
 
 
+def test_two_arc_table_near_contact():
+    """The 2-arc 150° bearing of Table 2 #1 (``examples/bearing_table2_1.toml``), 400 states of seed 11, where
+    the interpolation that was cubic in α (128 uniform nodes) left one state at 2.9 units and another at 2.4
+    (ε 0.88-0.90, both where a pad's pressure starts): with the exact-on-cones α interpolation on 192 nodes,
+    60 % of them on the first 40 % of the sector (:mod:`antiresonance.solvers.film_table_kernels`), every state
+    within 1 unit (measured 400/400 for seeds 3, 7 and 11, the worst 0.26 / 0.43 / 0.22 units, median relative
+    error 5-6e-5)."""
+    from pathlib import Path
+
+    from antiresonance.io.bearing_cache import cached_film_table
+    from antiresonance.io.bearing_file import load_bearing_file
+
+    spec = load_bearing_file(Path(__file__).parents[2] / "examples" / "bearing_table2_1.toml")
+    report = film_table.accuracy(cached_film_table(spec.bearing, spec.grid), 26000.0, 700.0, count=400, seed=11)
+    assert report["passed"] == 400
+    assert report["median_relative_error"] < 2e-4
+
+
 def test_plain_bearing_uses_its_symmetry():
+    """The 360° bearing's one φ column: the grid turned with the journal.  The direct solve on a fixed grid
+    is not exactly rotation-invariant near contact (the thinnest film between two nodes): at the worst of 2400
+    states (seeds 2-7, 11; 2 states of seed 4 at 1.36 and 1.10 units, 1 of seed 5 at 1.12, at ε 0.94-0.95) the
+    table lies nearer the 4×-refined solve (288 × 16) than the fixed 72 × 8 grid does (F_y of the worst: the
+    table 1.0 %, the fixed grid 2.4 % from it), and no table resolution (n_t 32-128, n_alpha 192-768) changes
+    those errors: they are the direct grid's own."""
     bearing = geometry.plain(0.1, 0.05, 100e-6, 0.02)
     table = film_table.build(bearing, GRID)
     assert table.values.shape[2] == 1  # one φ column

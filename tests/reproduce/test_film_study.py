@@ -11,15 +11,20 @@ def _rows(changes):
              "min_film_m": 3e-5, "max_eccentricity_ratio": 0.8} for eps, c in changes.items()]
 
 
+PAPER = {0.4: -11.0, 0.8: -50.0}
+
+
 def test_conclusion_holds_only_when_the_peak_falls_as_eps_grows():
-    assert holds(_rows({0.4: -12.0, 0.8: -45.0})).startswith("holds")
-    assert holds(_rows({0.4: +1.8, 0.8: +7.1})).startswith("does not hold")
-    assert holds(_rows({0.4: -20.0, 0.8: -10.0})).startswith("does not hold")  # falls, but less at the larger ε
+    assert holds(_rows({0.4: -12.0, 0.8: -45.0}), PAPER).startswith("holds")
+    assert holds(_rows({0.4: +1.8, 0.8: +7.1}), PAPER).startswith("does not hold")
+    assert holds(_rows({0.4: -20.0, 0.8: -10.0}), PAPER).startswith("does not hold")  # falls, less at the larger ε
+    assert "(paper no number)" in holds(_rows({0.4: -1.0, 0.8: -60.0}), {0.4: None, 0.8: -70.0})
 
 
 def test_markdown_names_every_law_and_the_verdict():
     result = {"rows": _rows({0.4: -12.0, 0.8: -45.0}), "loads_N": [[-27000.0, 0.0], [-27000.0, 0.0]],
-              "omega_ex_rad_s": 942.2,
+              "omega_ex_rad_s": 942.2, "omega0_rad_s": 319.4, "peak_output": "midspan_y",
+              "paper_percent": {"0.4": -11.0, "0.8": -50.0},
               "unmodulated": {"linear": {"peak_m": 6e-5}, "nonlinear": {"peak_m": 6e-5}}}
     text = markdown({"a": result})
     assert "| a | 0.8 | nonlinear moving pads |" in text and "not reached" in text

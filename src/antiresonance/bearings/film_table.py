@@ -32,8 +32,7 @@ large squeeze velocity such as a full oil whip.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -41,34 +40,8 @@ from ..errors import require
 from ..solvers import film_table_kernels as kernels
 from ..solvers import reynolds_kernels
 from .geometry import JournalBearing
-from .reynolds import FilmModel, Grid
-
-
-@dataclass(frozen=True, eq=False)
-class FilmSource:
-    """A bearing's nonlinear film as a model holds it: ``read()`` → (geometry, grid), called only when a
-    nonlinear-film run asks (a model file's bearing file is read then, not when the model is loaded), ``name``
-    the file (and ``overrides``, KEY=VALUE) it reads, and its movable pads' motion: ``pad_amplitude`` d0 (m)
-    and one phase per pad (``pad_phases_deg``), d0 sin(Ω_ex t + phase).  The canonical form of a model
-    (:mod:`antiresonance.models.canonical`) holds the file's name and overrides, not the reader."""
-
-    read: Callable[[], tuple[JournalBearing, Grid]] = field(metadata={"canonical": False})
-    name: str = ""
-    overrides: tuple[str, ...] = ()
-    pad_amplitude: float = 0.0
-    pad_phases_deg: tuple[float, ...] = ()
-
-    def __post_init__(self) -> None:
-        require(math.isfinite(self.pad_amplitude) and self.pad_amplitude >= 0, "pad_amplitude", self.pad_amplitude,
-                "must be ≥ 0 m")
-
-    def geometry(self) -> tuple[JournalBearing, Grid]:
-        """(geometry, grid); the pad amplitude checked against the clearance."""
-        geometry, grid = self.read()
-        require(self.pad_amplitude < geometry.clearance, "pad_amplitude", self.pad_amplitude,
-                f"must be below the clearance c = {geometry.clearance:g} m of {self.name or geometry.name}")
-        return geometry, grid
-
+from .grid import Grid
+from .reynolds import FilmModel
 
 W_MIN = 0.02  # thinnest full-circle film (fraction of c) that the table covers
 POWER = 2.0  # tabulated: G · w^POWER, w the full-circle film (flattens the growth towards contact)
@@ -81,7 +54,7 @@ class Resolution:
 
     n_t: int = 32
     n_phi: int = 96
-    n_alpha: int = 128
+    n_alpha: int = 192
 
     def __post_init__(self) -> None:
         require(isinstance(self.n_t, int) and self.n_t >= 6, "n_t", self.n_t, "must be an integer ≥ 6")

@@ -19,7 +19,8 @@ from ..errors import require
 from .equilibrium import bearing_coefficients, coefficient_table
 from .frames import load_vector
 from .geometry import JournalBearing
-from .reynolds import FilmModel, Grid
+from .grid import Grid
+from .reynolds import FilmModel
 from .speed_table import SpeedTable
 
 

@@ -3,8 +3,8 @@ r"""Speed-dependent bearing coefficients: a table over speed, interpolated in be
 A :class:`SpeedTable` is a :class:`~antiresonance.bearings.protocol.Bearing`: the 8 coefficients of one bearing
 at N speeds (rad/s, increasing), each entry interpolated in speed by :meth:`SpeedTable.coefficients`, linearly
 (``interpolation = "linear"``, the default) or by the shape-preserving piecewise-cubic Hermite interpolant
-(``"pchip"``, Fritsch & Carlson, *SIAM J. Numer. Anal.* 17, 1980; SciPy's ``PchipInterpolator``, what ROSS 3.x
-uses): C¹, through every row, and monotone on every interval where the rows are (no overshoot).  Outside the
+(``"pchip"``, Fritsch & Carlson, *SIAM J. Numer. Anal.* 17, 1980, :mod:`antiresonance.bearings.pchip`; the
+same as SciPy's ``PchipInterpolator``, what ROSS 3.x uses): C¹, through every row, and monotone on every interval where the rows are (no overshoot).  Outside the
 tabulated range it raises an :class:`~antiresonance.errors.InputError` naming the bearing and the range, unless
 it was built with ``extrapolate = "hold"`` (end values held) or ``"linear"`` (straight on from each end with the
 interpolant's end slope: the end interval's for a linear table, PCHIP's end derivative for a PCHIP one, as ROSS
@@ -158,12 +158,13 @@ class SpeedTable:
 
     @cached_property
     def _curve(self):
-        """SciPy's PCHIP through the rows, (n, 8) over speed (None: linear, or under 3 speeds)."""
+        """The PCHIP through the rows, (n, 8) over speed (:mod:`antiresonance.bearings.pchip`; None: linear, or
+        under 3 speeds)."""
         if self.interpolation != "pchip" or self.speeds.size < 3:
             return None
-        from scipy.interpolate import PchipInterpolator
+        from .pchip import Pchip
 
-        return PchipInterpolator(self.speeds, self._flat, axis=0, extrapolate=False)
+        return Pchip(self.speeds, self._flat)
 
     def _inside(self, speeds: np.ndarray) -> np.ndarray:
         """(m, 8) interpolated rows at ``speeds`` within the table (clipped to it: held beyond)."""
@@ -179,8 +180,7 @@ class SpeedTable:
         if self.speeds.size == 1:
             return np.zeros(8), np.zeros(8)
         if self._curve is not None:
-            slope = self._curve.derivative()
-            return slope(self.speeds[0]), slope(self.speeds[-1])
+            return self._curve.slopes[0], self._curve.slopes[-1]
         s, v = self.speeds, self._flat
         return (v[1] - v[0]) / (s[1] - s[0]), (v[-1] - v[-2]) / (s[-1] - s[-2])
 

@@ -4,7 +4,10 @@ With the bearings modulated, a run whose orbit stayed within its limits is also 
 analysis's Floquet check over the run's speed range (:func:`~antiresonance.analysis.linear.stability.
 parametric_stability`, as ``stability`` and ``response`` do): a run-up can pass a narrow parametric
 instability band too fast for its orbit to grow, but a machine held at those speeds would not, so the verdict
-is then ``unstable`` (exit 1) and says so (JSON key ``parametric``)."""
+is then ``unstable`` (exit 1) and says so (JSON key ``parametric``).  That check is of the file's linear
+coefficients; a run on the nonlinear film (``--film nonlinear``, where ε > 0 is the sine law on the film's dynamic
+force) is checked instead where its motion grows, by the Floquet exponents of its film linearised at that speed
+(:mod:`antiresonance.analysis.transient.film_stepper`)."""
 
 from __future__ import annotations
 
@@ -21,7 +24,8 @@ def register(subparsers) -> None:
                         help="also save the displacement history every DT seconds (in --out)")
     parser.add_argument("--film", choices=("linear", "nonlinear"),
                         help="bearing film: the linear coefficients, or the nonlinear Reynolds film of the bearing's "
-                             "geometry with its moving pads (default: the file's [runup] film, else linear)")
+                             "geometry with its moving pads, or with excitation.eps > 0 the sine law on the film's "
+                             "dynamic force (default: the file's [runup] film, else linear)")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.add_argument("--figure", metavar="FILE.png", help="write the envelope of the station whose orbit peaks "
                                                              "highest (and, with --history, its waterfall)")
@@ -60,7 +64,7 @@ def run(args) -> int:
         convergence = peak_changes(result, fine)
     summary = result.to_dict()
     stable, message = result.stable, result.message
-    if result.stable and spec.excitation.active:
+    if result.stable and spec.excitation.active and law != "nonlinear":
         stable, message = _parametric_verdict(spec, summary)
     lines = [peak_table(result.peaks), message, *film_lines(result.film),
              f"step {result.step:.3e} s ({result.step_rule.get('limited_by', 'fixed')}), {result.n_steps} steps"]
@@ -80,7 +84,9 @@ def film_lines(film: dict | None) -> list[str]:
     """The nonlinear film's thinnest film and largest eccentricity per bearing, as lines."""
     if film is None or film["law"] != "nonlinear":
         return []
-    return [f"film at {row['station']}: thinnest {row['min_film_thickness_m'] * 1e6:.1f} µm, largest eccentricity "
+    modulation = {"sine law": ["film modulated by the sine law (1 + eps sin(omega_ex t)) on its dynamic force"],
+                  "pad motion": ["film of the moving pads"]}.get(film.get("modulation"), [])
+    return modulation + [f"film at {row['station']}: thinnest {row['min_film_thickness_m'] * 1e6:.1f} µm, largest eccentricity "
             f"ratio {row['max_eccentricity_ratio']:.3f}" for row in film["bearings"]]
 
 

@@ -18,7 +18,7 @@ from pathlib import Path
 
 from .. import __version__
 from ..bearings.geometry import JournalBearing
-from ..bearings.reynolds import Grid
+from ..bearings.grid import Grid
 from ..bearings.speed_table import SpeedTable
 from .bearing_table import read_bearing_table, write_bearing_table
 
@@ -86,13 +86,16 @@ def cached_film_table(geometry: JournalBearing, grid: Grid, announce=None):
         package = "antiresonance.bearings" if name == "film_table.py" else "antiresonance.solvers"
         digest.update((resources.files(package) / name).read_bytes())
     path = cache_dir() / f"film-{digest.hexdigest()}.npz"
+    resolution = film_table.Resolution()
     if path.is_file():
         with np.load(path) as stored:
-            return film_table.FilmTable(geometry, grid, film_table.Resolution(*map(int, stored["resolution"])),
-                                        stored["shapes"], stored["pads"], stored["values"], stored["sweeps"])
+            # a file of another resolution was written by a process running other code under this key: rebuilt
+            if tuple(stored["resolution"]) == dataclasses.astuple(resolution):
+                return film_table.FilmTable(geometry, grid, resolution, stored["shapes"], stored["pads"],
+                                            stored["values"], stored["sweeps"])
     if announce is not None:
         announce(f"building the film table of {geometry.name or geometry.kind} (once: cached in {cache_dir()})")
-    table = film_table.build(geometry, grid)
+    table = film_table.build(geometry, grid, resolution)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
         partial = path.with_suffix(".partial.npz")

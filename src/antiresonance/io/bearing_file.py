@@ -47,7 +47,7 @@ import numpy as np
 
 from ..bearings import geometry
 from ..bearings.frames import load_vector
-from ..bearings.reynolds import MIN_AXIAL, MIN_THETA, MIN_TOL, Grid
+from ..bearings.grid import MIN_AXIAL, MIN_THETA, MIN_TOL, Grid
 from ..errors import InputError
 from ..units import speed as to_speed
 from .schema import ImplausibleValue, Key, check_section, check_sections, interval, section, tables, under
@@ -244,7 +244,7 @@ def parse_speed_option(text: str) -> np.ndarray:
 @dataclass(frozen=True)
 class BearingFileReader:
     """Reads the (geometry, grid) of bearing file ``path`` with ``overrides`` when called (once per process), its
-    errors placed under ``key``: a model's :class:`~antiresonance.bearings.film_table.FilmSource` reader that
+    errors placed under ``key``: a model's :class:`~antiresonance.bearings.film_source.FilmSource` reader that
     pickles to a Dask worker."""
 
     path: str
@@ -265,9 +265,9 @@ def _read_film(path: str, overrides: tuple[str, ...], key: str):
 
 
 def film_source(path, key: str, overrides=(), pad_amplitude: float = 0.0, pad_phases_deg=()):
-    """The :class:`~antiresonance.bearings.film_table.FilmSource` of bearing file ``path`` (with ``overrides``,
+    """The :class:`~antiresonance.bearings.film_source.FilmSource` of bearing file ``path`` (with ``overrides``,
     KEY=VALUE), read on first use (:class:`BearingFileReader`)."""
-    from ..bearings.film_table import FilmSource
+    from ..bearings.film_source import FilmSource
 
     overrides = tuple(overrides)
     return FilmSource(BearingFileReader(str(path), overrides, key), str(path), overrides, float(pad_amplitude),

@@ -16,7 +16,8 @@ TABLE_SPEEDS = 17
 @dataclass(frozen=True, eq=False)
 class FilmSetup:
     """``geometries`` [(geometry, grid)], ``tables`` their film tables, ``loads`` (W_y, W_z) N each (the static
-    reactions), ``linear_line`` the line with each bearing's speed table of its film under its load."""
+    reactions), ``linear_line`` the line with each bearing's speed table of its film under its load (None for a
+    Jeffcott rotor)."""
 
     geometries: list
     tables: list
@@ -26,11 +27,15 @@ class FilmSetup:
 
 def film_setup(line, speed_start: float, speed_end: float) -> FilmSetup:
     """The :class:`FilmSetup` of shaft line ``line`` (every bearing with a film) over [speed_start, speed_end]
-    rad/s."""
+    rad/s; of a Jeffcott rotor with a ``film``, its one film carrying half the weight and no ``linear_line`` (its
+    linear laws are the film run-up's own, :mod:`antiresonance.analysis.transient.film_stepper`)."""
     from ..analysis.transient.film_stepper import film_geometries, film_loads
+    from ..models.jeffcott import JeffcottRotor
 
     geometries = film_geometries(line)
     tables = [cached_film_table(geometry, grid) for geometry, grid in geometries]
+    if isinstance(line, JeffcottRotor):
+        return FilmSetup(geometries, tables, [line.bearing_load()], None)
     loads = film_loads(line)
     speeds = np.linspace(speed_start, speed_end, TABLE_SPEEDS)
     linear_line = replace(line, bearings=tuple(

@@ -385,9 +385,9 @@ def _linear_element(name: str, table: dict, n_nodes: int, version: str) -> _Tabl
 
 
 def _pchip(table: _Table):
-    from scipy.interpolate import PchipInterpolator
+    from ..bearings.pchip import Pchip
 
-    return PchipInterpolator(table.speeds, table.values, axis=0, extrapolate=False)
+    return Pchip(table.speeds, table.values)
 
 
 def _scale(values: np.ndarray) -> np.ndarray:
@@ -427,8 +427,8 @@ def _end_slopes(table: _Table) -> tuple[np.ndarray, np.ndarray]:
     if table.speeds.size == 1:
         return np.zeros(8), np.zeros(8)
     if table.interpolation == "pchip":
-        slope = _pchip(table).derivative()
-        return slope(table.speeds[0]), slope(table.speeds[-1])
+        slopes = _pchip(table).slopes
+        return slopes[0], slopes[-1]
     s, v = table.speeds, table.values
     return (v[1] - v[0]) / (s[1] - s[0]), (v[-1] - v[-2]) / (s[-1] - s[-2])
 

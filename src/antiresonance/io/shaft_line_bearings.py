@@ -64,8 +64,8 @@ from pathlib import Path
 import numpy as np
 
 from ..bearings.frames import load_vector
+from ..bearings.grid import Grid
 from ..bearings.linear import LinearBearing
-from ..bearings.reynolds import Grid
 from ..bearings.speed_table import EXTRAPOLATION, INTERPOLATION, SpeedTable
 from ..errors import InputError
 from . import bearing_file
@@ -240,7 +240,7 @@ def station_bearings(data: dict, base: Path, run: tuple[float, float], allow_lar
 
 
 def station_films(data: dict, base: Path) -> tuple:
-    """Per ``[[bearing]]`` of ``data``: its :class:`~antiresonance.bearings.film_table.FilmSource` from its ``film``
+    """Per ``[[bearing]]`` of ``data``: its :class:`~antiresonance.bearings.film_source.FilmSource` from its ``film``
     key (with ``film_set``), else from a ``geometry`` bearing file, else None; the files are read when a
     nonlinear-film run asks."""
     out = []

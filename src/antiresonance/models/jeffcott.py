@@ -20,7 +20,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..bearings.film_table import FilmSource
+from ..bearings.film_source import FilmSource
 from ..bearings.linear import LinearBearing
 from ..errors import require
 from .system import BearingSlot, RotorSystem, Station, output_names

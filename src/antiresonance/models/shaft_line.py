@@ -344,7 +344,7 @@ class ShaftLine:
     nominal_speed : float
         Speed (rad/s) at which :meth:`system` is assembled when no speed is given.
     films : tuple
-        Per bearing, its nonlinear film (:class:`~antiresonance.bearings.film_table.FilmSource`) or None: what a
+        Per bearing, its nonlinear film (:class:`~antiresonance.bearings.film_source.FilmSource`) or None: what a
         nonlinear-film run-up integrates instead of the bearing's coefficients.
     """
 

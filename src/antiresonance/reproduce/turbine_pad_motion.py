@@ -29,7 +29,8 @@ from ..analysis.transient.ttmm import ttmm_run_up
 from ..bearings.equilibrium import bearing_coefficients
 from ..bearings.pad_motion import pad_motion
 from ..bearings.periodic import PeriodicCoefficients
-from ..bearings.reynolds import FilmModel
+from ..bearings.reynolds import FilmContact, FilmModel
+from ..errors import InputError, require
 from ..io.bearing_file import load_bearing_file
 from ..io.results import with_provenance, write_figure, write_netcdf
 
@@ -53,13 +54,26 @@ def bearing_films() -> list[tuple[FilmModel, np.ndarray]]:
 
 
 def amplitude_for(film: FilmModel, load, speed: float, omega_ex: float, target: float, static=None):
-    """(d0/c, :class:`~antiresonance.bearings.pad_motion.PadMotionResult`) whose K_yy depth is ``target``."""
+    """(d0/c, :class:`~antiresonance.bearings.pad_motion.PadMotionResult`) whose K_yy depth is ``target``: the
+    bracket grows from 0.02 c by half until the depth passes the target (an error naming the amplitude where the
+    pads would touch the journal first, or past 0.5 c)."""
     static = static or bearing_coefficients(film, speed, load)
 
     def depth(amplitude):
         return pad_motion(film, speed, load, amplitude, omega_ex, PHASES, static).depth()[0][0, 0] - target
 
-    amplitude = brentq(depth, 1e-4, 0.3, xtol=1e-6)
+    low, high = 1e-4, 0.02
+    while True:
+        try:
+            if depth(high) > 0:
+                break
+        except FilmContact:
+            raise InputError("pad_amplitude", high * film.bearing.clearance,
+                             f"the pads touch the journal at d0 = {high:.3g} c before K_yy's depth reaches "
+                             f"{target}") from None
+        low, high = high, 1.5 * high
+        require(high <= 0.5, "pad_amplitude", high, f"K_yy's depth stays below {target} up to d0 = 0.5 c")
+    amplitude = brentq(depth, low, high, xtol=1e-6)
     return amplitude, pad_motion(film, speed, load, amplitude, omega_ex, PHASES, static)
 
 

@@ -16,7 +16,24 @@ journal dofs B_b) its film force, by one of two laws:
   movable pads at :math:`d_k(t) = d_0\sin(\Omega_{ex}t + \phi_k)`;
 * ``LAW_LINEAR``: the same film linearised at its static equilibrium at each speed,
   :math:`\mathbf F = \mathbf F_0(\Omega) - K(\Omega)(\mathbf e - \mathbf e_0(\Omega)) - C(\Omega)\dot{\mathbf e}`
-  (coefficients interpolated linearly in Ω): the linear run-up of the same model, for comparison.
+  (coefficients interpolated linearly in Ω): the linear run-up of the same model, for comparison.  Its pads
+  move by a Fourier table about that (the linear pad-motion model, issue 20:
+  :class:`~antiresonance.bearings.pad_motion.PadMotionResult` at one speed), when ``pad_waves`` holds one:
+  :math:`\mathbf F \mathrel{+}= \Delta\mathbf F(\theta) - \Delta K(\theta)(\mathbf e - \mathbf e_0)
+  - \Delta C(\theta)\dot{\mathbf e}`, θ = Ω_ex t, each a sum of harmonics
+  :math:`\sum_h a_h\cos h\theta + b_h\sin h\theta`.
+
+Either law can carry the paper's sine law instead of moving pads (``eps`` > 0, pads at rest): the film's
+dynamic force, its departure from the static load it carries, is scaled by :math:`1 + \varepsilon\sin\Omega_{ex}t`,
+
+.. math::
+
+    \mathbf F_\varepsilon = \mathbf F_0 + (1 + \varepsilon\sin\Omega_{ex}t)\,
+        \bigl(\mathbf F(\mathbf e, \dot{\mathbf e}) - \mathbf F_0\bigr),
+
+which on the linear law is exactly K(t) = (1 + ε sin Ω_ex t) K, C(t) = (1 + ε sin Ω_ex t) C about e_0 (paper
+eqs. 3-4), and on the nonlinear one the same modulation of the whole nonlinear restoring force: the paper's law
+with the film's nonlinearity, and nothing of the pads' physics.
 
 q may be reduced coordinates (the journal dofs kept physical); what is recorded is the motion of the output
 stations about the static equilibrium at the current speed, :math:`T_o(q - q_0(\Omega))` (q_0 interpolated in
@@ -52,8 +69,10 @@ class FilmOperands(NamedTuple):
     output stations' (y, z) from q; ``force_re``/``force_im`` (n,) M⁻¹u; ``gravity`` (n,)
     M⁻¹f_g; ``inverse_mass`` (n, n); ``bearings`` (nb, 9) rows [c, 6μR⁴/c², d0/c, law, iy, iz, count, first pad,
     end pad]; ``tables``, ``shapes``, ``pads`` the film tables of all bearings (pads of bearing b in rows
-    first..end); ``omega_ex`` the pads' frequency; ``speeds`` (ns,) the speeds of the linear law's ``f0`` (nb, ns,
-    2), ``e0`` (nb, ns, 2), ``k`` and ``c`` (nb, ns, 2, 2); ``static_speeds`` (m,) those of ``static`` (m, n_o), T_o q_0."""
+    first..end); ``omega_ex`` the pads' (or the sine law's) frequency, ``eps`` the sine law's depth (0: none); ``speeds`` (ns,) the speeds of the linear law's ``f0`` (nb, ns,
+    2), ``e0`` (nb, ns, 2), ``k`` and ``c`` (nb, ns, 2, 2); ``static_speeds`` (m,) those of ``static`` (m, n_o), T_o q_0;
+    ``pad_waves`` (nb, H, 2, 10) the linear law's pad-motion harmonics a_h (``[:, h, 0]``) and b_h (``[:, h, 1]``)
+    of [ΔK_yy, ΔK_yz, ΔK_zy, ΔK_zz, ΔC_yy, ΔC_yz, ΔC_zy, ΔC_zz, ΔF_y, ΔF_z] (H = 0: none)."""
 
     stiffness: np.ndarray
     damping: np.ndarray
@@ -68,6 +87,7 @@ class FilmOperands(NamedTuple):
     shapes: np.ndarray
     pads: np.ndarray
     omega_ex: float
+    eps: float
     w_min: float
     power: float
     speeds: np.ndarray
@@ -77,6 +97,7 @@ class FilmOperands(NamedTuple):
     e0: np.ndarray
     k: np.ndarray
     c: np.ndarray
+    pad_waves: np.ndarray
 
 
 @njit(cache=True, inline="always")
@@ -98,7 +119,7 @@ def _bracket(speeds, omega):
 
 
 @njit(cache=True, inline="always")
-def _derivative(ops, t, omega_start, accel, x, out, film, work, disp, rate, info, track):
+def _derivative(ops, t, omega_start, accel, x, out, film, work, disp, rate, wave, info, track):
     """out = ẋ at time t; returns False when a film left its table (``info`` then says where)."""
     n = ops.force_re.shape[0]
     omega = omega_start + accel * t
@@ -130,6 +151,15 @@ def _derivative(ops, t, omega_start, accel, x, out, film, work, disp, rate, info
                 cr1 = (1 - w) * ops.c[b, i0, r, 1] + w * ops.c[b, i1, r, 1]
                 film[r] = ((1 - w) * ops.f0[b, i0, r] + w * ops.f0[b, i1, r]
                            - kr0 * dy - kr1 * dz - cr0 * vy - cr1 * vz)
+            if ops.pad_waves.shape[1] > 0:  # the linear pad-motion model (module docstring)
+                wave[:] = 0.0
+                for h in range(ops.pad_waves.shape[1]):
+                    ch, sh = math.cos((h + 1) * theta), math.sin((h + 1) * theta)
+                    for q in range(10):
+                        wave[q] += ch * ops.pad_waves[b, h, 0, q] + sh * ops.pad_waves[b, h, 1, q]
+                for r in range(2):
+                    film[r] += (wave[8 + r] - wave[2 * r] * dy - wave[2 * r + 1] * dz - wave[4 + 2 * r] * vy
+                                - wave[5 + 2 * r] * vz)
         else:
             first, end = int(ops.bearings[b, B_PAD0]), int(ops.bearings[b, B_PAD1])
             amplitude = ops.bearings[b, B_AMPLITUDE]
@@ -154,6 +184,13 @@ def _derivative(ops, t, omega_start, accel, x, out, film, work, disp, rate, info
                 ok = False
             film[0] *= ops.bearings[b, B_UNIT]
             film[1] *= ops.bearings[b, B_UNIT]
+        if ops.eps != 0.0:  # the sine law on the film's dynamic force (module docstring)
+            i0, w = _bracket(ops.speeds, omega)
+            i1 = min(i0 + 1, ops.speeds.shape[0] - 1)
+            scale = 1.0 + ops.eps * math.sin(theta)
+            for r in range(2):
+                f0 = (1 - w) * ops.f0[b, i0, r] + w * ops.f0[b, i1, r]
+                film[r] = f0 + scale * (film[r] - f0)
         eccentricity = math.sqrt(ey * ey + ez * ez) / c
         if eccentricity > track[b, TRACK_MAX_ECC]:
             track[b, TRACK_MAX_ECC] = eccentricity
@@ -185,22 +222,23 @@ def film_runup_chunk(ops, omega_start, accel, h, step_begin, step_end, x, rec, i
         most = max(most, int(ops.bearings[b, B_PAD1] - ops.bearings[b, B_PAD0]))
     disp = np.empty(most)
     rate = np.empty(most)
+    wave = np.empty(10)
     tr = rec.track.copy()
     batch = np.empty((BATCH, 2 + 2 * rec.stations.shape[0]))
     staged = 0
     half = 0.5 * h
     for step in range(step_begin, step_end):
         t0 = step * h
-        ok = _derivative(ops, t0, omega_start, accel, x, k1, film, work, disp, rate, info, track)
+        ok = _derivative(ops, t0, omega_start, accel, x, k1, film, work, disp, rate, wave, info, track)
         for i in range(m2):
             xs[i] = x[i] + half * k1[i]
-        ok &= _derivative(ops, t0 + half, omega_start, accel, xs, k2, film, work, disp, rate, info, track)
+        ok &= _derivative(ops, t0 + half, omega_start, accel, xs, k2, film, work, disp, rate, wave, info, track)
         for i in range(m2):
             xs[i] = x[i] + half * k2[i]
-        ok &= _derivative(ops, t0 + half, omega_start, accel, xs, k3, film, work, disp, rate, info, track)
+        ok &= _derivative(ops, t0 + half, omega_start, accel, xs, k3, film, work, disp, rate, wave, info, track)
         for i in range(m2):
             xs[i] = x[i] + h * k3[i]
-        ok &= _derivative(ops, t0 + h, omega_start, accel, xs, k4, film, work, disp, rate, info, track)
+        ok &= _derivative(ops, t0 + h, omega_start, accel, xs, k4, film, work, disp, rate, wave, info, track)
         if not ok:  # a film left its table: stop as at a limit (the driver's words are replaced by the caller's)
             if staged > 0:
                 drain(rec, tr, batch, staged, step - staged)

@@ -15,10 +15,22 @@ The direction α: the pad carries no pressure at all when the right-hand side is
 (p = 0 solves the complementarity problem), i.e. for α in a sector of π − β_i (β_i the span of the interior
 nodes, from θ_1 to θ_{n−2}); the force rises from zero at its edges, a kink no polynomial follows.  So the table
 spans the other sector only, α = θ_1 + ψ(π + β_i), ψ ∈ [0, 1], with its end nodes on the kinks, and the force is
-exactly zero outside it.  A pad of β_i ≥ π, and the plain bearing, has no such sector: ψ is periodic over 2π
+exactly zero outside it.  Its nodes are uniform in ψ on two pieces: ``ALPHA_SHARE`` (60 %) of the intervals on
+the first ``ALPHA_SPLIT`` (40 %) of the sector, where the pressure starts at one end of the pad and its
+pressurised set grows node by node (below).  A pad of β_i ≥ π, and the plain bearing, has no such sector: ψ is periodic over 2π
 (the plain bearing's α measured from φ, by its rotational symmetry).
 
-Interpolation: Lagrange cubic in each of t, φ, ψ (4 × 4 × 4 nodes; φ periodic).
+Interpolation: Lagrange cubic in each of t, φ, ψ (4 × 4 × 4 nodes; φ periodic; the ψ stencil within one piece).
+At a fixed journal position the discrete film's force is piecewise linear in the right-hand side (the solution
+of a linear complementarity problem is, on each cone of right-hand sides with one pressurised set), so piecewise
+sinusoidal in α, with a kink wherever a grid node enters or leaves the pressurised set.  Near contact the kinks
+are dense and steep where the pressure starts (measured on a 150° pad at w = 0.07 c, 1.7° from the sector's
+edge: the slope doubles 3.3° from it, and a cubic stencil across that, on 128 uniform nodes, errs by 27 %);
+hence the finer nodes there.  Measured on a 2-arc 150° bearing's 80 worst pad states of 800 at |e| ≤ 0.95 c
+(error in units of max(1 % W, 2 % |F|), α alone): cubic on 128 uniform nodes 1.61, linear 2.45; cubic on 192
+nodes of the two pieces 0.20, linear 0.40.  Linear interpolation would also make the film's stiffness and
+damping (its slopes) first-order: at small amplitude the sine law on the nonlinear film then differed from the
+linearised film by 1.7 %, against 0.2 % with the cubic.
 """
 
 from __future__ import annotations
@@ -31,6 +43,8 @@ import numpy as np
 from .reynolds_kernels import STATUS_OK, pad_force, prepare_pad, psor_pad
 
 STATUS_OUTSIDE = 3  # the full-circle film of a pad's lobe is below the table's w_min
+ALPHA_SPLIT = 0.4  # the first fraction of a pad's sector (where its pressure starts) ...
+ALPHA_SHARE = 0.6  # ... holds this fraction of its α intervals (module docstring)
 
 # columns of the per-shape parameter rows
 (SHAPE_THETA0, SHAPE_DTHETA, SHAPE_NT, SHAPE_CP, SHAPE_DELTA, SHAPE_SINC, SHAPE_PERIODIC, SHAPE_EXTENT,
@@ -82,13 +96,21 @@ def build_pad_table(shape, nz, dz, w_min, power, n_t, n_phi, n_alpha, omega_sor,
         sweeps[i, j] = total
 
 
+@nb.njit(cache=True, inline="always")
+def _first_piece(n_alpha):
+    """Intervals of a sector's first piece (``ALPHA_SHARE`` of the n_alpha − 1)."""
+    return max(1, min(n_alpha - 2, int(round(ALPHA_SHARE * (n_alpha - 1)))))
+
+
 @nb.njit(cache=True)
 def _direction(shape, k, n_alpha):
     """α of node k (for the plain bearing: measured from φ)."""
     sector = shape[SHAPE_SECTOR]
     if sector >= 2.0 * math.pi:
         return shape[SHAPE_ALPHA0] + 2.0 * math.pi * k / n_alpha
-    return shape[SHAPE_ALPHA0] + sector * k / (n_alpha - 1)
+    m = _first_piece(n_alpha)
+    psi = ALPHA_SPLIT * k / m if k <= m else ALPHA_SPLIT + (1.0 - ALPHA_SPLIT) * (k - m) / (n_alpha - 1 - m)
+    return shape[SHAPE_ALPHA0] + sector * psi
 
 
 @nb.njit(cache=True, inline="always")
@@ -139,9 +161,14 @@ def pad_table_force(tables, s, shape, w_min, power, rho_l, phi, big_x, big_y, ou
     if cyclic:
         fa = psi * n_alpha
         k0 = int(math.floor(fa)) - 1
-    else:
-        fa = psi * (n_alpha - 1)
-        k0 = max(0, min(int(math.floor(fa)) - 1, n_alpha - 4))
+    else:  # the stencil within one piece of uniform nodes (module docstring)
+        m = _first_piece(n_alpha)
+        if psi < ALPHA_SPLIT:
+            fa = psi / ALPHA_SPLIT * m
+            k0 = max(0, min(int(math.floor(fa)) - 1, m - 3))
+        else:
+            fa = m + (psi - ALPHA_SPLIT) / (1.0 - ALPHA_SPLIT) * (n_alpha - 1 - m)
+            k0 = max(m, min(int(math.floor(fa)) - 1, n_alpha - 4))
     wt = _lagrange(t - i0)
     if n_phi == 1:
         wp = (1.0, 0.0, 0.0, 0.0)

@@ -14,7 +14,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from .waveform import evaluate
+from .waveform_kernels import evaluate
 
 
 class SparseRows(NamedTuple):

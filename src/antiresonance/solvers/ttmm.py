@@ -44,7 +44,7 @@ import numpy as np
 from numba import njit
 
 from .envelope import BATCH, drain, stage
-from .waveform import evaluate
+from .waveform_kernels import evaluate
 
 
 class TransferOperands(NamedTuple):

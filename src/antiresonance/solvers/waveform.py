@@ -1,4 +1,6 @@
-r"""Periodic scalar waveforms, shared by the compiled kernels and their Python callers.
+r"""Periodic scalar waveforms: their packed form, shared by the compiled kernels and their Python callers (pure
+NumPy: loading a model does not import Numba; the kernels' own evaluation is
+:func:`antiresonance.solvers.waveform_kernels.evaluate`, checked against :func:`waveform_values`).
 
 A *term* is a float row ``[kind, amplitude, cos φ, sin φ, a_1..a_H, b_1..b_H]`` and evaluates, at the angle
 θ given by its cosine and sine, to
@@ -17,7 +19,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
 
 KIND_CODES = {"sin": 0, "square": 1, "triangle": 2, "fourier": 0}
 HEADER = 4
@@ -35,41 +36,23 @@ def pack_term(kind: str, amplitude: float, phase: float, cos_coefficients=(), si
     return row
 
 
-@njit(cache=True, inline="always")
-def evaluate(terms, j, cos_theta, sin_theta):
-    """Value of packed waveform term ``terms[j]`` at the angle θ with cosine and sine given."""
-    amplitude = terms[j, 1]
-    if amplitude == 0.0:
-        return 0.0
-    c1 = cos_theta * terms[j, 2] - sin_theta * terms[j, 3]
-    s1 = sin_theta * terms[j, 2] + cos_theta * terms[j, 3]
-    kind = int(terms[j, 0])
-    if kind == 1:
-        return amplitude if s1 >= 0.0 else -amplitude
-    if kind == 2:
-        return amplitude * (2.0 / math.pi) * math.asin(max(-1.0, min(1.0, s1)))
-    harmonics = (terms.shape[1] - HEADER) // 2
-    total = 0.0
-    ch, sh = c1, s1
-    for h in range(harmonics):
-        total += terms[j, HEADER + h] * ch + terms[j, HEADER + harmonics + h] * sh
-        ch, sh = ch * c1 - sh * s1, sh * c1 + ch * s1
-    return amplitude * total
-
-
-@njit(cache=True)
-def _evaluate_many(terms, theta, out):
-    for i in range(theta.shape[0]):
-        out[i] = evaluate(terms, 0, math.cos(theta[i]), math.sin(theta[i]))
-
-
 def waveform_values(term: np.ndarray, theta: np.ndarray) -> np.ndarray:
-    """Vectorised :func:`evaluate` for an array of angles (any shape)."""
+    """The packed ``term`` at the angles ``theta`` (rad, any shape), in NumPy: the reference of the kernels'
+    :func:`~antiresonance.solvers.waveform_kernels.evaluate` (module docstring)."""
+    term = np.asarray(term, dtype=float)
     theta = np.asarray(theta, dtype=float)
-    flat = np.ascontiguousarray(theta.ravel())
-    out = np.empty_like(flat)
-    _evaluate_many(np.asarray(term, dtype=float).reshape(1, -1), flat, out)
-    return out.reshape(theta.shape)
+    kind, amplitude = int(term[0]), term[1]
+    if amplitude == 0.0:
+        return np.zeros_like(theta)
+    angle = theta + math.atan2(term[3], term[2])
+    if kind == 1:
+        return np.where(np.sin(angle) >= 0.0, amplitude, -amplitude)
+    if kind == 2:
+        return amplitude * (2.0 / math.pi) * np.arcsin(np.clip(np.sin(angle), -1.0, 1.0))
+    harmonics = (term.size - HEADER) // 2
+    h = np.arange(1, harmonics + 1).reshape((-1,) + (1,) * theta.ndim)
+    return amplitude * (term[HEADER:HEADER + harmonics].reshape(h.shape) * np.cos(h * angle)
+                        + term[HEADER + harmonics:].reshape(h.shape) * np.sin(h * angle)).sum(axis=0)
 
 
 def fourier_coefficients(term: np.ndarray, count: int) -> np.ndarray:

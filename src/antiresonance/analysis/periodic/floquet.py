@@ -39,6 +39,37 @@ than :data:`RESOLUTION` in one period (the stiff overdamped ones) are below the 
 precision: their exponents are flagged ``resolved = False`` and their real part is only an upper bound.
 ``floquet_convergence`` reruns at twice the steps and reports the change of every resolved exponent.
 
+Integrator.  Where the RK4 steps are set by a stiff overdamped root rather than by the motion (the static shapes
+of a Ritz basis at plain bearings: −4.4e5 1/s, 8370 steps a period on the 180-dof two-disc rotor), the monodromy
+matrix is taken by the order-4 commutator-free Magnus integrator instead (:mod:`antiresonance.solvers.magnus`:
+exact exponentials of the frozen system over sub-intervals, whose number the modulation sets).
+
+* The rule (:func:`integration`, :data:`MONODROMY_METHOD` ``"auto"``): the exponential integrator when the step
+  is not fixed (``FloquetControl.steps``), the RK4 count set by stability is at least :data:`EXPONENTIAL_RATIO`
+  (4) times the count its accuracy rule asks for, and the RK4 steps are at least three times the cost of the
+  :data:`EXPONENTIAL_START` sub-intervals the search starts from, one sub-interval costing
+  :data:`SUBINTERVAL_COST` · m²/nnz RK4 steps (m states, nnz the non-zeros of A_0: the exponentials are dense,
+  RK4's products sparse; measured 2 to 6 · m²/nnz on the 24- to 40-state Ritz bases, m²/nnz ≈ 1.9).  Otherwise
+  RK4 as above: the turbine's steps are accuracy-limited (24 stability against 271 accuracy steps on its 8-mode
+  basis at Ω_ex = 1000 rad/s) and the Jeffcott rotor's few (48), both stay on RK4.
+* The number of sub-intervals (:func:`exponential_monodromy`): from :data:`EXPONENTIAL_START` (16) per
+  harmonic of the modulation, doubled until the Richardson estimate of every resolved exponent's error,
+  :math:`|\rho_{2N} - \rho_N|/(r - 1)` (r the observed ratio of successive changes, clipped to [2, 16]; at the
+  first comparison 4, or 2 for a square wave, whose jumps make the method first order), is at most
+  :math:`\mathrm{tol}\,(|\mathrm{Re}\,\rho| + 1\,\mathrm{s}^{-1})` for the complex exponent (its real part
+  and its frequency both), with :math:`\mathrm{tol} =` :data:`EXPONENTIAL_TOLERANCE`
+  :math:`\cdot (40/N)^4` = 1e-4 at the default N = ``points_per_period`` = 40 (``refined`` tightens it
+  16-fold, as RK4's error falls): decay rates to 1e-4 of themselves plus 1e-4 1/s.  It is an estimate:
+  against RK4 on the 180-dof rotor's design range (Ω_ex 150 to 900 rad/s, ε = 0.8, 8 and 16 Ritz modes) the
+  largest error of a decay rate, so normalised, was 1.3e-5 to 1.5e-4, the estimate 0.6 to 1.5 times it.
+  The finer matrix is kept.  Should the count pass the RK4 work (RK4 steps / the cost above), RK4 is run
+  instead.  For comparison, RK4 where its accuracy rule sets the step (the turbine's 8-mode Ritz basis at
+  Ω_ex = 1000 rad/s, 271 steps) changes by up to 8e-3 1/s (2.7e-5 of |Re ρ| + 1) at twice the steps
+  (benchmarks/monodromy.py).
+* Along a continuation in ε the count is found once, at the deepest point (the error grows with the depth: a
+  constant A is integrated exactly), and used for every point.  ``n_steps`` of a result is then the number of
+  sub-intervals; its ``integrator`` says which.
+
 Reduced basis.  With ``n_modes`` set, the system is projected, :math:`\dot z = L A(t) R z`, on one of two bases
 (``FloquetControl.basis``, :func:`reduced_basis`).  ``modal``: the real modal basis of the lowest ``n_modes``
 oscillatory modes of :math:`A_0` and the overdamped roots no faster than the fastest kept mode (so ``n_modes`` ≥
@@ -53,6 +84,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, replace
+from functools import cached_property
 
 import numpy as np
 import scipy.linalg
@@ -60,16 +92,24 @@ import scipy.linalg
 from ...bearings.excitation import Excitation, excitation_attrs
 from ...errors import require
 from ...models.system import RotorSystem
+from ...solvers.magnus import Balanced, monodromy_exponential, prepare
 from ...solvers.monodromy import propagate
 from ...solvers.sparse import sparse_rows
 from ...solvers.step_rule import StepControl, step_rule
-from ...solvers.waveform import HEADER
+from ...solvers.waveform import HEADER, KIND_CODES
 from ..linear.modes import OSCILLATORY
 from ..linear.speed_states import kept
 
 RESOLUTION = 1e-10  # |μ| below which a multiplier is not resolved by the double-precision monodromy matrix
 MIN_STEPS = 48
 BASES = ("modal", "ritz")  # reduced bases: complex modes of A0; undamped modes + static shapes at the bearings
+METHODS = ("auto", "rk4", "exponential")
+MONODROMY_METHOD = "auto"  # the integrator of the monodromy matrix (module docstring); benchmarks set the others
+EXPONENTIAL_ORDER = 4  # the commutator-free Magnus method of solvers.magnus
+EXPONENTIAL_RATIO = 4.0  # RK4 stability steps / accuracy steps from which "auto" takes the exponential integrator
+SUBINTERVAL_COST = 6.0  # one order-4 sub-interval (two dense exponentials), in RK4 steps of the system, per m²/nnz
+EXPONENTIAL_START = 16  # sub-intervals per harmonic of the modulation where the step halving starts
+EXPONENTIAL_TOLERANCE = 1e-4  # relative error of the decay rates (floor 1e-4 1/s) at 40 points per period
 
 
 @dataclass(frozen=True)
@@ -283,7 +323,8 @@ class FloquetResult:
 
     ``exponents`` (m,) complex, real part 1/s, imaginary part rad/s unwrapped by continuation;
     ``multipliers`` (m,) complex; ``modes`` (m,) mode numbers (0 = overdamped); ``eigenvalues`` (m,) the
-    ε = 0 eigenvalues each exponent was continued from; ``resolved`` (m,) bool (see module docstring).
+    ε = 0 eigenvalues each exponent was continued from; ``resolved`` (m,) bool (see module docstring);
+    ``integrator`` ``"rk4"`` (``n_steps`` RK4 steps a period) or ``"exponential"`` (``n_steps`` sub-intervals).
     """
 
     exponents: np.ndarray
@@ -300,6 +341,7 @@ class FloquetResult:
     parameters: dict
     truncation: dict | None = None
     convergence: dict | None = None
+    integrator: str = "rk4"
 
     @property
     def damping_ratios(self) -> np.ndarray:
@@ -358,7 +400,8 @@ class FloquetResult:
         out = {"exponents": rows, "stable": self.stable, "decay_rate_per_s": self.decay_rate,
                "effective_damping": self.effective_damping, "least_damped_mode": int(self.modes[self.least_damped]),
                "reference_frequency_rad_s": self.reference_frequency, "period_s": self.period,
-               "step_s": self.step, "steps_per_period": self.n_steps, "speed_rad_s": self.speed,
+               "step_s": self.step, "steps_per_period": self.n_steps, "integrator": self.integrator,
+               "speed_rad_s": self.speed,
                "basis": self.basis, "excitation": excitation_attrs(self.excitation), "parameters": self.parameters}
         if self.truncation is not None:
             out["truncation"] = self.truncation
@@ -395,12 +438,54 @@ def steps_per_period(system: RotorSystem, excitation: Excitation, control: Floqu
     is what is integrated: its step is not set by the stiff modes it leaves out)."""
     if control.steps is not None:
         return int(control.steps)
+    return max(_rule(system, excitation, control, basis).steps_over(2 * math.pi / excitation.omega_ex), MIN_STEPS)
+
+
+def _rule(system: RotorSystem, excitation: Excitation, control: FloquetControl, basis: Basis | None):
     basis = basis or Basis(None, None, 0, 0)
     eigenvalues = [np.linalg.eigvals(basis.state_matrix(system, 1 + s_k * excitation.eps, 1 + s_c * excitation.eps_damping))
                    for s_k in (-1, 1) for s_c in (-1, 1)]
-    rule = step_rule(control.points_per_period, control.stability_factor,
+    return step_rule(control.points_per_period, control.stability_factor,
                      (excitation.harmonics * excitation.omega_ex,), eigenvalues)
-    return max(rule.steps_over(2 * math.pi / excitation.omega_ex), MIN_STEPS)
+
+
+@dataclass(frozen=True)
+class Integration:
+    """How a monodromy matrix is integrated (module docstring, Integrator): ``method`` ``"rk4"`` with ``steps``
+    RK4 steps a period, or ``"exponential"`` from ``steps`` sub-intervals (the start of the step halving), with
+    ``rk4_steps`` the RK4 count it stands for (its fallback beyond ``largest`` sub-intervals) and ``tolerance``
+    that of the halving."""
+
+    method: str
+    steps: int
+    rk4_steps: int
+    tolerance: float = EXPONENTIAL_TOLERANCE
+    largest: float = math.inf
+
+
+def integration(system: RotorSystem, excitation: Excitation, control: FloquetControl,
+                basis: Basis | None = None, method: str | None = None) -> Integration:
+    """The integrator of the monodromy matrix of ``system`` under ``excitation`` (module docstring, Integrator);
+    ``method`` (default :data:`MONODROMY_METHOD`) ``"auto"``, or ``"rk4"`` / ``"exponential"`` to force one."""
+    method = method or MONODROMY_METHOD
+    require(method in METHODS, "method", method, f"must be one of {', '.join(METHODS)}")
+    rk4 = steps_per_period(system, excitation, control, basis)
+    if control.steps is not None or method == "rk4":
+        return Integration("rk4", rk4, rk4)
+    start = EXPONENTIAL_START * max(1, int(excitation.harmonics))
+    tolerance = EXPONENTIAL_TOLERANCE * (40.0 / control.points_per_period) ** 4
+    if method == "exponential":
+        return Integration("exponential", start, rk4, tolerance, 2.0**16)
+    rule = _rule(system, excitation, control, basis)
+    period = 2 * math.pi / excitation.omega_ex
+    accuracy = math.ceil(rule.points_per_period * period * rule.omega_max / (2 * math.pi))
+    stability = math.ceil(period * rule.lambda_max / rule.stability_factor)
+    if stability >= EXPONENTIAL_RATIO * accuracy:
+        a0 = (basis or Basis(None, None, 0, 0)).state_matrix(system)
+        cost = SUBINTERVAL_COST * a0.size / max(1, np.count_nonzero(a0))  # m²/nnz: RK4's products are sparse
+        if rk4 >= 3 * cost * start:
+            return Integration("exponential", start, rk4, tolerance, rk4 / cost)
+    return Integration("rk4", rk4, rk4)
 
 
 @dataclass(frozen=True, eq=False)
@@ -408,16 +493,22 @@ class _Operands:
     sparse: tuple
     waves: np.ndarray
     size: int
+    dense: tuple  # (A_0, terms) for the exponential integrator
+
+    @cached_property
+    def balanced(self) -> Balanced:
+        return prepare(*self.dense)
 
 
 def _operands(system: RotorSystem, excitation, basis: Basis) -> _Operands:
     a0, terms, waves = first_order_terms(system, excitation, basis)
-    return _Operands(tuple(sparse_rows(a0, terms)), waves, a0.shape[0])
+    return _Operands(tuple(sparse_rows(a0, terms)), waves, a0.shape[0], (a0, terms))
 
 
 def monodromy(system: RotorSystem, excitation: Excitation, n_steps: int, basis: Basis | None = None,
               fraction: float = 1.0, operands: _Operands | None = None) -> np.ndarray:
-    """Monodromy matrix Φ over one excitation period with the modulation depths scaled by ``fraction``."""
+    """Monodromy matrix Φ over one excitation period with the modulation depths scaled by ``fraction``, by
+    ``n_steps`` RK4 steps."""
     require(excitation.omega_ex > 0, "omega_ex", excitation.omega_ex, "must be > 0 for a Floquet analysis")
     operands = operands or _operands(system, excitation, basis or Basis(None, None, 0, 0))
     waves = operands.waves.copy()
@@ -426,6 +517,58 @@ def monodromy(system: RotorSystem, excitation: Excitation, n_steps: int, basis: 
     propagate(*operands.sparse, waves, excitation.omega_ex, 2 * math.pi / excitation.omega_ex / n_steps, 0,
               n_steps, x)
     return x
+
+
+def exponential_monodromy(system: RotorSystem, excitation: Excitation, plan: Integration,
+                          basis: Basis | None = None, fraction: float = 1.0, operands: _Operands | None = None,
+                          sub_intervals: int | None = None) -> tuple[np.ndarray, str, int, float]:
+    r"""(Φ, integrator, steps, estimated error): the monodromy matrix by the exponential integrator with the
+    number of sub-intervals found by step halving from ``plan.steps`` (module docstring, Integrator; RK4 with
+    ``plan.rk4_steps`` should it pass ``plan.largest``), or at ``sub_intervals`` given (no check, error NaN).
+    The error is the largest estimated error of a resolved exponent, :math:`|\Delta\rho|`, over its
+    tolerance's scale :math:`|\mathrm{Re}\,\rho| + 1` 1/s (≤ ``plan.tolerance`` once accepted)."""
+    require(excitation.omega_ex > 0, "omega_ex", excitation.omega_ex, "must be > 0 for a Floquet analysis")
+    operands = operands or _operands(system, excitation, basis or Basis(None, None, 0, 0))
+    waves = operands.waves.copy()
+    waves[:, 1] *= fraction
+    omega_ex = excitation.omega_ex
+
+    def run(count):
+        return monodromy_exponential(operands.balanced, waves, omega_ex, count, EXPONENTIAL_ORDER)
+
+    if sub_intervals is not None:
+        return run(sub_intervals), "exponential", int(sub_intervals), math.nan
+    period = 2 * math.pi / omega_ex
+    largest = plan.largest
+    count = plan.steps
+    coarse = np.linalg.eigvals(run(count)).astype(complex)
+    last_change = None
+    ratio = 2.0 if np.any(waves[:, 0] == KIND_CODES["square"]) else 4.0  # a jump: order 1
+    while 2 * count <= largest:
+        count *= 2
+        matrix = run(count)
+        fine = np.linalg.eigvals(matrix).astype(complex)
+        coarse = coarse[_match(fine, coarse)]
+        ok = _resolved(fine) & _resolved(coarse)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            change = np.log(fine[ok] / coarse[ok]) / period
+        decay = np.log(np.abs(fine[ok])) / period
+        size = float(np.max(np.abs(change), initial=0.0))
+        if last_change is not None:
+            ratio = min(16.0, max(2.0, last_change / size)) if size > 0 else 16.0
+        error = np.abs(change) / (ratio - 1)  # of the complex exponent: its real part and its frequency
+        worst = float(np.max(error / (np.abs(decay) + 1.0), initial=0.0))
+        if worst <= plan.tolerance:
+            return matrix, "exponential", count, worst
+        last_change, coarse = size, fine
+    return monodromy(system, excitation, plan.rk4_steps, basis, fraction, operands), "rk4", plan.rk4_steps, math.nan
+
+
+def _monodromy_by(plan: Integration, system, excitation, basis, fraction, operands, sub_intervals=None):
+    """(Φ, integrator, steps) by ``plan``."""
+    if plan.method == "rk4":
+        return monodromy(system, excitation, plan.steps, basis, fraction, operands), "rk4", plan.steps
+    return exponential_monodromy(system, excitation, plan, basis, fraction, operands, sub_intervals)[:3]
 
 
 def _match(previous: np.ndarray, current: np.ndarray) -> np.ndarray:
@@ -458,16 +601,16 @@ def floquet_path(system: RotorSystem, excitation: Excitation, scales=(1.0,),
     basis_info = {"modes_kept": basis.modes_kept, "modes_total": basis.modes_total,
                   "states": int(eigenvalues.size)}
 
-    def result(exponents, multipliers, resolved, period, n_steps, scale):
+    def result(exponents, multipliers, resolved, period, n_steps, scale, integrator="rk4"):
         return FloquetResult(exponents, multipliers, labels, eigenvalues, resolved, period,
                              period / n_steps if n_steps else 0.0, n_steps, scaled(excitation, scale), speed,
-                             basis_info, dict(system.parameters))
+                             basis_info, dict(system.parameters), integrator=integrator)
 
     if not excitation.omega_ex > 0:
         unmodulated = np.full(eigenvalues.size, np.nan + 0j)  # no period: no multipliers
         return [result(eigenvalues, unmodulated, np.ones(eigenvalues.size, bool), math.inf, 0, s) for s in scales]
     period = 2 * math.pi / excitation.omega_ex
-    n_steps = steps_per_period(system, excitation, control, basis)
+    plan = integration(system, excitation, control, basis)
     operands = _operands(system, excitation, basis)
     depth = max(excitation.eps, excitation.eps_damping)
     stops = np.unique(np.concatenate([[0.0], scales]))
@@ -478,8 +621,20 @@ def floquet_path(system: RotorSystem, excitation: Excitation, scales=(1.0,),
     multipliers = np.exp(eigenvalues * period)
     frequencies = eigenvalues.imag.copy()
     saved = {0.0: (multipliers, frequencies)}
+    deepest = {}  # the exponential integrator's count is found at the deepest point (module docstring)
+    if plan.method == "exponential" and path:
+        matrix, integrator, n_steps = _monodromy_by(plan, system, excitation, basis, path[-1], operands)
+        deepest[path[-1]] = matrix
+    else:
+        integrator, n_steps = "rk4", plan.steps
     for scale in path:
-        current = np.linalg.eigvals(monodromy(system, excitation, n_steps, fraction=scale, operands=operands))
+        if scale in deepest:
+            matrix = deepest[scale]
+        elif integrator == "rk4":
+            matrix = monodromy(system, excitation, n_steps, fraction=scale, operands=operands)
+        else:
+            matrix = exponential_monodromy(system, excitation, plan, basis, scale, operands, n_steps)[0]
+        current = np.linalg.eigvals(matrix)
         current = current[_match(multipliers, current)]
         with np.errstate(over="ignore", invalid="ignore"):  # unresolved (underflowed) multipliers: turn unused
             turn = np.angle(current / np.where(multipliers == 0, 1, multipliers)) / period
@@ -490,7 +645,7 @@ def floquet_path(system: RotorSystem, excitation: Excitation, scales=(1.0,),
     for scale in scales:
         mu, omega = saved[min(saved, key=lambda s: abs(s - scale))]
         exponents = np.log(np.maximum(np.abs(mu), 1e-300)) / period + 1j * omega
-        results.append(result(exponents, mu, _resolved(mu), period, n_steps, float(scale)))
+        results.append(result(exponents, mu, _resolved(mu), period, n_steps, float(scale), integrator))
     return results
 
 
@@ -552,8 +707,8 @@ def floquet_growth(model, excitation: Excitation, speed: float, n_modes: int | N
         k = int(np.argmax(values.real))
         return float(values[k].real), float(abs(values[k].imag))
     period = 2 * math.pi / excitation.omega_ex
-    multipliers = np.linalg.eigvals(monodromy(system, excitation, steps_per_period(system, excitation, control, basis),
-                                              basis))
+    plan = integration(system, excitation, control, basis)
+    multipliers = np.linalg.eigvals(_monodromy_by(plan, system, excitation, basis, 1.0, None)[0])
     top = multipliers[int(np.argmax(np.abs(multipliers)))]
     return math.log(max(abs(top), 1e-300)) / period, abs(float(np.angle(top))) / period
 

@@ -13,10 +13,25 @@ there.  The run starts from the equilibrium at its first speed, which must be > 
 rest), and records the motion about the equilibrium at the current speed.
 
 ``law = "linear"`` integrates the same model with each film linearised at its (direct-solver) equilibrium at
-each speed: the linear run-up the nonlinear one is compared with.
+each speed: the linear run-up the nonlinear one is compared with.  Its pads move only by the linear pad-motion
+model (:meth:`FilmRK4.with_linear_pad_motion`: K(τ), C(τ) and the induced force of a
+:func:`~antiresonance.bearings.pad_motion.pad_motion` analysis at one speed, about the speed's coefficients).
+
+``sine``: instead of moving pads, the paper's sine law ε sin Ω_ex t on each film's dynamic force (its departure
+from the static load; :mod:`antiresonance.solvers.film_rk4`), on either law: on the linear one it is the paper's
+K(t), C(t); on the nonlinear one it separates what the film's nonlinearity does from what the pads' physics does.
 
 Step: the RK4 rule (:mod:`antiresonance.analysis.transient.rk4_stepper`) on the eigenvalues of the linearised
-system at the first, middle and last speed, and the pads' frequency among the forcing ones.  The film stiffens
+system at every equilibrium speed (at low speed the film stiffens fast as the journal sinks), and the pads'
+frequency among the forcing ones; with a modulation, at its extremes, (1 ± ε) K, C for the sine law and
+K + ΔK(τ), C + ΔC(τ) at 16 pad phases for moving pads; the stable step (a growth beyond it is the integrator's,
+in words) over the same eigenvalues.
+
+The verdict on a modulated run (sine law or moving pads) goes through the driver's Floquet check: the stepper's
+:meth:`FilmRK4.modulation` is the linearised film's periodic law at a speed (the sine law; the linear pad-motion
+model's K(τ), C(τ), for nonlinear moving pads solved at that speed), and :meth:`FilmRK4.growth_rate` the largest
+Floquet exponent of the linearised system under it, so that a response forced by the pads (which can stand far
+above the small unbalance's) is not taken for an instability.  The film stiffens
 as the orbit grows, so a large orbit can need a smaller step: :func:`check_convergence` style step halving is
 the test (``runup --check-convergence``).
 """
@@ -29,7 +44,9 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ...bearings.equilibrium import bearing_coefficients
+from ...bearings.excitation import Excitation
 from ...bearings.film_table import FilmTable
+from ...bearings.periodic import PeriodicCoefficients
 from ...bearings.reynolds import FilmModel
 from ...errors import InputError, require
 from ...models.system import BearingSlot, RotorSystem, Station, place_bearings
@@ -42,6 +59,9 @@ from .rk4_stepper import SystemStations, rk4_stability_radius
 from .stepper import RunUp, Steady
 
 LAWS = ("nonlinear", "linear")
+PAD_HARMONICS = 4  # harmonics of the linear pad-motion model (as the TTMM studies take)
+PAD_PHASES = 32  # pad phases per period of the linear pad-motion model
+STEP_PHASES = 16  # pad phases at which the step rule takes a moving film's eigenvalues
 EQUILIBRIUM_SPEEDS = 121  # speeds at which the direct solver's equilibrium and coefficients are solved
 STATIC_SPEEDS = 801  # speeds of the table's static equilibrium q_0(Ω) that the recorded motion is taken about
 
@@ -152,6 +172,8 @@ class FilmRK4(SystemStations):
     system: FilmRotor
     films: tuple[FilmBearing, ...]
     law: str = "nonlinear"
+    sine: Excitation | None = None
+    linear_pads: tuple | None = None
     name: str = "rk4-film"
     speed_dependent = True
     _cache: dict = field(default_factory=dict, repr=False)
@@ -160,6 +182,15 @@ class FilmRK4(SystemStations):
         require(self.law in LAWS, "film", self.law, f"must be one of {', '.join(LAWS)}")
         require(len(self.films) == len(self.system.bearing_slots), "films", len(self.films),
                 f"needs one film per bearing slot ({len(self.system.bearing_slots)})")
+        if self.sine is not None:
+            _check_sine(self.sine, self.films)
+            require(self.linear_pads is None, "pad_motion", "linear", "the sine law and moving pads exclude each other")
+        if self.linear_pads is not None:
+            require(self.law == "linear", "film", self.law, "the linear pad-motion model is the linear law's")
+            require(len(self.linear_pads) == len(self.films) and all(r is not None for r in self.linear_pads),
+                    "pad_motion", len(self.linear_pads), f"needs one pad-motion result per film ({len(self.films)})")
+            omegas = {r.omega_ex for r in self.linear_pads}
+            require(len(omegas) == 1, "omega_ex", sorted(omegas), "every bearing must move at the same Ω_ex")
 
     @property
     def clearances(self) -> np.ndarray:
@@ -170,10 +201,16 @@ class FilmRK4(SystemStations):
     def parameters(self) -> dict:
         out = dict(self.system.parameters)
         out["film"] = self.law
+        if self.sine is not None:
+            out["film_modulation"] = f"sine law: eps = {self.sine.eps:g} at omega_ex = {self.sine.omega_ex:g} rad/s"
         return out
 
     @property
     def omega_ex(self) -> float:
+        if self.sine is not None:
+            return self.sine.omega_ex
+        if self.linear_pads is not None:
+            return self.linear_pads[0].omega_ex
         return max((f.motion.omega_ex for f in self.films if f.motion is not None), default=0.0)
 
     def linearised(self, runup: RunUp) -> Linearised:
@@ -195,13 +232,67 @@ class FilmRK4(SystemStations):
     def _eigenvalues(self, lin: Linearised, index: int) -> np.ndarray:
         return np.linalg.eigvals(self._linear_system(lin, index).state_matrix())
 
+    def _nearest(self, speed: float | None) -> tuple[Linearised, int]:
+        """The run's equilibria and the index of the speed nearest ``speed`` (None: the middle one)."""
+        lin = next(v for v in self._cache.values() if isinstance(v, Linearised))
+        return lin, lin.speeds.size // 2 if speed is None else int(np.argmin(np.abs(lin.speeds - speed)))
+
+    def modulation(self, speed: float | None = None):
+        """The linearised films' periodic law at the equilibrium speed nearest ``speed`` (default: the run's middle
+        one): the sine law, the linear pad-motion table, or for moving pads on the nonlinear film their linear
+        pad-motion model at that speed; an inactive ``Excitation`` when nothing moves."""
+        if self.sine is not None:
+            return self.sine
+        if self.linear_pads is not None:
+            return PeriodicCoefficients.from_pad_motion(list(self.linear_pads), PAD_HARMONICS, induced_force=True)
+        if not any(f.motion is not None for f in self.films):
+            return Excitation()
+        lin, index = self._nearest(speed)
+        # the cache is shared with the steppers of other pad motions (with_pad_motion): the key names this one's
+        key = ("modulation", index, tuple(None if f.motion is None else
+                                          (f.motion.amplitude, f.motion.omega_ex, f.motion.phases_deg)
+                                          for f in self.films))
+        if key not in self._cache:
+            self._cache[key] = PeriodicCoefficients.from_pad_motion(
+                [_pad_model(f, float(lin.speeds[index]), self.omega_ex) for f in self.films], PAD_HARMONICS,
+                induced_force=True)
+        return self._cache[key]
+
+    def _spectra(self, lin: Linearised, indices=None, law=None) -> list[np.ndarray]:
+        """Eigenvalues of the linearised system at the equilibrium speeds ``indices`` (default every one: the
+        film's stiffness changes fast where the journal rises at low speed), under ``law`` (default
+        :meth:`modulation`) at its extremes: (1 ± ε) K, C for the sine law, K + ΔK(τ), C + ΔC(τ) at
+        ``STEP_PHASES`` pad phases for moving pads."""
+        law, s = law or self.modulation(), self.system
+        indices = range(lin.speeds.size) if indices is None else indices
+        if not law.active:
+            return [self._eigenvalues(lin, i) for i in indices]
+        if isinstance(law, Excitation):
+            return [np.linalg.eigvals(self._linear_system(lin, i).state_matrix(1 + a * law.eps, 1 + b * law.eps))
+                    for i in indices for a in (-1, 1) for b in (-1, 1)]
+        tau = np.linspace(0.0, 2 * math.pi, STEP_PHASES, endpoint=False)
+        h = np.arange(1, law.harmonics + 1)
+        cos, sin = np.cos(np.outer(tau, h)), np.sin(np.outer(tau, h))  # (phases, H)
+        dk = np.einsum("ph,bhij->pbij", cos, law.stiffness_cos) + np.einsum("ph,bhij->pbij", sin, law.stiffness_sin)
+        dc = np.einsum("ph,bhij->pbij", cos, law.damping_cos) + np.einsum("ph,bhij->pbij", sin, law.damping_sin)
+        out = []
+        for i in indices:
+            speed = lin.speeds[i]
+            for p in range(tau.size):
+                system = RotorSystem(s.mass, s.stiffness, s.damping + speed * s.gyroscopic,
+                                     s.place_bearings(lin.k[:, i] + dk[p]), s.place_bearings(lin.c[:, i] + dc[p]),
+                                     s.unbalance, s.stations, s.parameters, s.bearing_slots)
+                out.append(np.linalg.eigvals(system.state_matrix()))
+        return out
+
     def step(self, excitation, runup: RunUp, control: StepControl) -> tuple[float, dict]:
         if control.step is not None:
             return control.step, {"rule": "fixed", "step_s": control.step}
         lin = self.linearised(runup)
-        picks = sorted({0, lin.speeds.size // 2, lin.speeds.size - 1})
-        rule = step_rule(control.points_per_period, control.stability_factor, (runup.speed_end, self.omega_ex),
-                         [self._eigenvalues(lin, i) for i in picks])
+        law = self.modulation()
+        rule = step_rule(control.points_per_period, control.stability_factor,
+                         (runup.speed_end, law.harmonics * self.omega_ex if law.active else self.omega_ex),
+                         self._spectra(lin))
         return rule.step, {"rule": "min(kappa/|lambda|max, 2pi/(N omega_max))", "lambda_max_per_s": rule.lambda_max,
                            "omega_max_rad_s": rule.omega_max, "kappa": rule.stability_factor,
                            "N": rule.points_per_period, "limited_by": rule.limited_by}
@@ -222,15 +313,38 @@ class FilmRK4(SystemStations):
         return Steady(lin.speeds, radius, [(f"critical {k + 1}", float(lin.speeds[i])) for k, i in enumerate(peaks)])
 
     def stable_step(self, excitation) -> float:
-        lin = next(iter(self._cache.values()))
-        lam = np.concatenate([self._eigenvalues(lin, i) for i in (0, lin.speeds.size - 1)])
+        lin = next(v for v in self._cache.values() if isinstance(v, Linearised))
+        lam = np.concatenate(self._spectra(lin))
         lam = lam[(lam.real < 0) & (np.abs(lam) > 0)]
         return float(np.min(rk4_stability_radius(np.angle(lam)) / np.abs(lam))) if lam.size else np.inf
 
     def growth_rate(self, speed: float, excitation) -> float:
-        """Largest real part of the linearised system's eigenvalues at the equilibrium speed nearest ``speed``."""
-        lin = next(iter(self._cache.values()))
-        return float(np.max(self._eigenvalues(lin, int(np.argmin(np.abs(lin.speeds - speed)))).real))
+        """Largest real part (1/s) of the linearised system's eigenvalues at the equilibrium speed nearest
+        ``speed``, or with an active ``excitation`` (the driver passes :meth:`modulation`) of its Floquet exponents
+        under the films' periodic law at that speed (full state)."""
+        from ..periodic.floquet import MIN_STEPS, FloquetControl, monodromy
+
+        lin, index = self._nearest(speed)
+        system = self._linear_system(lin, index)
+        if not excitation.active:
+            return float(np.max(np.linalg.eigvals(system.state_matrix()).real))
+        # the coefficients at ``speed`` itself, interpolated as the kernel does (a parametric band can be
+        # narrower than the equilibria's spacing)
+        w = float(np.clip(np.interp(speed, lin.speeds, np.arange(lin.speeds.size)), 0, lin.speeds.size - 1))
+        i0 = min(int(w), lin.speeds.size - 2)
+        s, f = self.system, w - i0
+        system = RotorSystem(s.mass, s.stiffness, s.damping + speed * s.gyroscopic,
+                             s.place_bearings((1 - f) * lin.k[:, i0] + f * lin.k[:, i0 + 1]),
+                             s.place_bearings((1 - f) * lin.c[:, i0] + f * lin.c[:, i0 + 1]), s.unbalance,
+                             s.stations, s.parameters, s.bearing_slots)
+        law = self.modulation(speed)
+        # the steps from the frozen spectra over the period (a pad motion can take K + ΔK(τ) through zero)
+        control, period = FloquetControl(), 2 * math.pi / law.omega_ex
+        rule = step_rule(control.points_per_period, control.stability_factor, (law.harmonics * law.omega_ex,),
+                         self._spectra(lin, [index], law))
+        steps = max(rule.steps_over(period), MIN_STEPS)
+        multipliers = np.linalg.eigvals(monodromy(system, law, steps))
+        return float(np.log(max(np.max(np.abs(multipliers)), 1e-300)) / period)
 
     def start(self, excitation, runup: RunUp, h: float, initial_state=None):
         lin = self.linearised(runup)
@@ -246,7 +360,21 @@ class FilmRK4(SystemStations):
     def with_pad_motion(self, motions) -> "FilmRK4":
         """This stepper with film b's pads moving as ``motions[b]`` (a :class:`PadMotion` or None), sharing its
         cached equilibria and coefficients (they are those of the pads at rest)."""
-        return replace(self, films=tuple(replace(f, motion=m) for f, m in zip(self.films, motions, strict=True)))
+        return replace(self, films=tuple(replace(f, motion=m) for f, m in zip(self.films, motions, strict=True)),
+                       sine=None, linear_pads=None)
+
+    def with_linear_pad_motion(self, results) -> "FilmRK4":
+        """This linear-law stepper with film b's pads moving by the linear pad-motion model ``results[b]`` (a
+        :class:`~antiresonance.bearings.pad_motion.PadMotionResult` at one speed): its harmonics of K(τ),
+        C(τ) and of the induced force about each speed's coefficients (:mod:`antiresonance.solvers.film_rk4`)."""
+        return replace(self, films=tuple(replace(f, motion=None) for f in self.films), sine=None,
+                       linear_pads=tuple(results))
+
+    def with_sine_law(self, excitation: Excitation) -> "FilmRK4":
+        """This stepper with its pads at rest and the sine law ``excitation`` on every film (module docstring),
+        sharing its cached equilibria and coefficients."""
+        return replace(self, films=tuple(replace(f, motion=None) for f in self.films), sine=excitation,
+                       linear_pads=None)
 
     def advance(self, state, begin: int, end: int, recorder) -> int:
         return film_rk4.film_runup_chunk(state.operands, state.runup.speed_start, state.runup.acceleration, state.h,
@@ -326,6 +454,10 @@ def _operands(stepper: FilmRK4, lin: Linearised) -> film_rk4.FilmOperands:
         amplitude = 0.0 if motion is None else motion.amplitude / film.clearance
         if amplitude > 0 and not np.any(film_pads[:, PAD_MOVABLE] > 0):
             raise InputError("pad_motion", motion.amplitude, f"bearing {slot.name!r} has no movable pads")
+        if amplitude > 0 and stepper.law == "linear":
+            raise InputError("runup.film", "linear", f"bearing {slot.name!r}'s pads move (pad_amplitude > 0): the "
+                                                     "linear film takes pad motion only by the linear pad-motion "
+                                                     "model at one speed (reproduce film); use --film nonlinear")
         law = film_rk4.LAW_NONLINEAR if stepper.law == "nonlinear" else film_rk4.LAW_LINEAR
         rows.append([film.clearance, film.table.force_unit, amplitude, law, slot.iy, slot.iz, slot.count,
                      first, first + len(film_pads)])
@@ -336,8 +468,23 @@ def _operands(stepper: FilmRK4, lin: Linearised) -> film_rk4.FilmOperands:
         np.ascontiguousarray(inv @ s.gyroscopic), np.ascontiguousarray(s.outputs, dtype=float),
         np.ascontiguousarray(force.real), np.ascontiguousarray(force.imag), inv @ s.gravity,
         np.ascontiguousarray(inv), np.array(rows, dtype=float), np.ascontiguousarray(np.array(tables)),
-        np.array(shapes, dtype=float), np.concatenate(pads), float(stepper.omega_ex), table.w_min, table.power,
-        lin.speeds, lin.static_speeds, lin.static, lin.f0, lin.e0, lin.k, lin.c)
+        np.array(shapes, dtype=float), np.concatenate(pads), float(stepper.omega_ex),
+        0.0 if stepper.sine is None else float(stepper.sine.eps), table.w_min, table.power,
+        lin.speeds, lin.static_speeds, lin.static, lin.f0, lin.e0, lin.k, lin.c, _pad_waves(stepper))
+
+
+def _pad_waves(stepper: FilmRK4) -> np.ndarray:
+    """(nb, H, 2, 10) the linear pad-motion harmonics (:class:`~antiresonance.solvers.film_rk4.FilmOperands`)."""
+    if stepper.linear_pads is None:
+        return np.zeros((len(stepper.films), 0, 2, 10))
+    waves = np.zeros((len(stepper.films), PAD_HARMONICS, 2, 10))
+    for b, r in enumerate(stepper.linear_pads):
+        for values, columns in ((r.stiffness, slice(0, 4)), (r.damping, slice(4, 8))):
+            a, s = r.harmonics(values, PAD_HARMONICS)
+            waves[b, :, 0, columns], waves[b, :, 1, columns] = a.reshape(-1, 4), s.reshape(-1, 4)
+        a, s = r.harmonics(r.force, PAD_HARMONICS)
+        waves[b, :, 0, 8:], waves[b, :, 1, 8:] = a, s
+    return waves
 
 
 def film_summary(stepper: FilmRK4, state: FilmState) -> dict:
@@ -349,7 +496,7 @@ def film_summary(stepper: FilmRK4, state: FilmState) -> dict:
         rows.append({"station": slot.name, "min_film_thickness_m": float(track[0] * film.clearance)
                      if np.isfinite(track[0]) else None,
                      "max_eccentricity_ratio": float(track[2]), "time_of_min_film_s": float(track[1])})
-    out = {"law": stepper.law, "bearings": rows}
+    out = {"law": stepper.law, "modulation": _modulation(stepper), "bearings": rows}
     if state.info[film_rk4.INFO_STATUS] != 0:
         b = int(state.info[film_rk4.INFO_BEARING])
         t = float(state.info[film_rk4.INFO_TIME])
@@ -359,15 +506,54 @@ def film_summary(stepper: FilmRK4, state: FilmState) -> dict:
     return out
 
 
+def _pad_model(film: FilmBearing, speed: float, omega_ex: float):
+    """The linear pad-motion model (:func:`~antiresonance.bearings.pad_motion.pad_motion`) of ``film``'s moving
+    pads at ``speed``; its coefficients at rest (no variation, no force) where its pads do not move."""
+    from ...bearings.pad_motion import PadMotionResult, pad_motion
+
+    model = FilmModel(film.table.bearing, film.table.grid)
+    static = bearing_coefficients(model, speed, film.load)
+    if film.motion is None:
+        phase = np.linspace(0.0, 2 * math.pi, PAD_PHASES, endpoint=False)
+        return PadMotionResult(0.0, omega_ex, phase, np.repeat(static.stiffness[None], PAD_PHASES, axis=0),
+                               np.repeat(static.damping[None], PAD_PHASES, axis=0), np.zeros((PAD_PHASES, 2)),
+                               static)
+    phases = np.radians(film.motion.phases_deg) if film.motion.phases_deg else None
+    return pad_motion(model, speed, film.load, film.motion.amplitude / film.clearance, film.motion.omega_ex,
+                      PAD_PHASES, static, phases)
+
+
+def _modulation(stepper: FilmRK4) -> str:
+    if stepper.sine is not None:
+        return "sine law"
+    if stepper.linear_pads is not None:
+        return "linear pad motion"
+    return "pad motion" if any(f.motion is not None for f in stepper.films) else "none"
+
+
+def _check_sine(sine: Excitation, films) -> None:
+    """The film's sine law is the paper's: one depth on K and C, in phase, a sine, pads at rest."""
+    require(sine.waveform == "sin", "excitation.waveform", sine.waveform,
+            "must be 'sin' for the sine law on a film (runup --film)")
+    require(sine.eps_c in (None, sine.eps) and sine.phase_c == 0, "excitation.eps_c", sine.eps_c,
+            "the sine law on a film scales its whole dynamic force: eps_c must equal eps, phase_c 0")
+    require(0 <= sine.eps < 1 and sine.omega_ex > 0, "excitation", (sine.eps, sine.omega_ex),
+            "the sine law on a film needs 0 ≤ eps < 1 and omega_ex > 0 rad/s")
+    moving = [b for b, f in enumerate(films) if f.motion is not None]
+    require(not moving, "pad_amplitude", moving, "the sine law (eps > 0) and moving pads exclude each other: "
+                                                 "set eps = 0 or pad_amplitude = 0")
+
+
 def film_run_up(stepper: FilmRK4, runup: RunUp, control: StepControl = StepControl(),
                 history_interval: float | None = None, progress=None):
     """Integrate ``stepper`` through ``runup`` (:func:`~antiresonance.analysis.transient.driver.integrate`) and
     return its :class:`~antiresonance.analysis.transient.driver.RunUpResult` with the ``film`` summary
     (:func:`film_summary`); a film contact is the verdict ``"film contact"``, in words."""
-    from ...bearings.excitation import Excitation
     from .driver import integrate
 
-    result = integrate(stepper, Excitation(), runup, control, history_interval=history_interval, progress=progress)
+    stepper.linearised(runup)
+    result = integrate(stepper, stepper.modulation(), runup, control, history_interval=history_interval,
+                       progress=progress)
     film = film_summary(stepper, stepper._cache["state"])
     if "contact" in film:
         hit = film["contact"]
@@ -434,15 +620,12 @@ def film_stepper(model, excitation, law: str, tables, runup: RunUp | None = None
     """The :class:`FilmRK4` of ``model``: a Jeffcott rotor with a ``film`` (its two bearings carry half
     the weight each), or a shaft line whose bearings all have a film (each carrying its static reaction under
     gravity, rigid supports: :func:`~antiresonance.analysis.linear.static.static_reactions`), reduced for ``runup``.
-    Movable pads move at their pad amplitude and ``excitation.omega_ex``.  ``tables``: one
+    Movable pads move at their pad amplitude and ``excitation.omega_ex``; an active ``excitation`` (ε > 0) is the sine
+    law on the films instead (pads at rest).  ``tables``: one
     :class:`FilmTable` per film (:func:`antiresonance.io.bearing_cache.cached_film_table`)."""
     from ...models.jeffcott import JeffcottRotor
     from ...models.shaft_line import ShaftLine
 
-    if excitation.active:
-        raise InputError("excitation.eps", excitation.eps, "the nonlinear film moves its pads (pad_amplitude at "
-                                                           "excitation.omega_ex); the sine law (eps) is the linear "
-                                                           "film's: set eps = 0")
     tables = tuple(tables) if isinstance(tables, (list, tuple)) else (tables,)
     if isinstance(model, JeffcottRotor):
         if model.film is None:
@@ -472,7 +655,7 @@ def film_stepper(model, excitation, law: str, tables, runup: RunUp | None = None
                     "must be > 0 rad/s with a pad_amplitude > 0")
             motion = PadMotion(amplitude, excitation.omega_ex, phases)
         films.append(FilmBearing(table, load, motion))
-    return FilmRK4(rotor, tuple(films), law)
+    return FilmRK4(rotor, tuple(films), law, excitation if excitation.active else None)
 
 
 def film_loads(model) -> list[np.ndarray]:
