@@ -72,9 +72,9 @@ def test_two_arc_table_near_contact():
 
 def test_plain_bearing_uses_its_symmetry():
     """The 360° bearing's one φ column: the grid turned with the journal.  The direct solve on a fixed grid
-    is not exactly rotation-invariant near contact (the thinnest film between two nodes): at the worst of 2400
-    states (seeds 2-7, 11; 2 states of seed 4 at 1.36 and 1.10 units, 1 of seed 5 at 1.12, at ε 0.94-0.95) the
-    table lies nearer the 4×-refined solve (288 × 16) than the fixed 72 × 8 grid does (F_y of the worst: the
+    is not exactly rotation-invariant near contact (the thinnest film between two nodes): of 2800 states (seeds
+    2-7, 11) one is outside, 1.28 units at ε 0.944 (seed 4), and at the worst such states (measured with the
+    interpolation linear in α: 1.10-1.36 units) the table lies nearer the 4×-refined solve (288 × 16) than the fixed 72 × 8 grid does (F_y of the worst: the
     table 1.0 %, the fixed grid 2.4 % from it), and no table resolution (n_t 32-128, n_alpha 192-768) changes
     those errors: they are the direct grid's own."""
     bearing = geometry.plain(0.1, 0.05, 100e-6, 0.02)
