@@ -35,13 +35,12 @@ from pathlib import Path
 import numpy as np
 
 from ..analysis.linear.peaks import peak_in
-from ..analysis.transient.film_stepper import PadMotion, film_geometries, film_run_up, film_stepper
+from ..analysis.transient.film_stepper import PadMotion, film_run_up, film_stepper
 from ..analysis.transient.stepper import RunUp
 from ..analysis.transient.ttmm import ttmm_run_up
 from ..bearings.excitation import Excitation
 from ..bearings.periodic import PeriodicCoefficients
 from ..bearings.reynolds import FilmModel
-from ..io.bearing_cache import cached_film_table
 from ..io.film_models import film_setup
 from ..io.model_file import load_model
 from ..io.results import write_figure, write_json, write_text
@@ -99,9 +98,8 @@ def _linear_laws(spec, rotor: Rotor, runup: RunUp, omega_ex: float):
     """(geometries, tables, loads, run) where ``run(law)`` is a linear run-up of ``law`` (an Excitation or a
     list of pad-motion results): TTMM on the films' speed tables for a shaft line, the film run-up's linear law
     for the Jeffcott rotor (module docstring)."""
-    model = spec.model
-    if rotor.file != JEFFCOTT:
-        setup = film_setup(model, runup.speed_start, runup.speed_end)
+    setup = film_setup(spec.model, runup.speed_start, runup.speed_end)
+    if setup.linear_line is not None:
         criticals = [(FIRST, rotor.omega0)]
 
         def run(law):
@@ -110,16 +108,14 @@ def _linear_laws(spec, rotor: Rotor, runup: RunUp, omega_ex: float):
             return ttmm_run_up(setup.linear_line, law, runup, spec.control, criticals=criticals)
 
         return setup.geometries, setup.tables, setup.loads, run
-    geometries = film_geometries(model)
-    tables = [cached_film_table(geometry, grid) for geometry, grid in geometries]
-    linear = film_stepper(model, Excitation(0.0, omega_ex), "linear", tables, runup)
+    linear = film_stepper(spec.model, Excitation(0.0, omega_ex), "linear", setup.tables, runup)
 
     def run(law):
         if isinstance(law, list):
             return film_run_up(linear.with_linear_pad_motion(law), runup, spec.control)
         return film_run_up(linear.with_sine_law(law) if law.active else linear, runup, spec.control)
 
-    return geometries, tables, [model.bearing_load()], run
+    return setup.geometries, setup.tables, setup.loads, run
 
 
 def study(rotor: Rotor, progress) -> dict:

@@ -469,15 +469,17 @@ def integration(system: RotorSystem, excitation: Excitation, control: FloquetCon
     ``method`` (default :data:`MONODROMY_METHOD`) ``"auto"``, or ``"rk4"`` / ``"exponential"`` to force one."""
     method = method or MONODROMY_METHOD
     require(method in METHODS, "method", method, f"must be one of {', '.join(METHODS)}")
-    rk4 = steps_per_period(system, excitation, control, basis)
-    if control.steps is not None or method == "rk4":
+    if control.steps is not None:
+        return Integration("rk4", int(control.steps), int(control.steps))
+    rule = _rule(system, excitation, control, basis)  # the RK4 rule once: steps_per_period's own
+    period = 2 * math.pi / excitation.omega_ex
+    rk4 = max(rule.steps_over(period), MIN_STEPS)
+    if method == "rk4":
         return Integration("rk4", rk4, rk4)
     start = EXPONENTIAL_START * max(1, int(excitation.harmonics))
     tolerance = EXPONENTIAL_TOLERANCE * (40.0 / control.points_per_period) ** 4
     if method == "exponential":
         return Integration("exponential", start, rk4, tolerance, 2.0**16)
-    rule = _rule(system, excitation, control, basis)
-    period = 2 * math.pi / excitation.omega_ex
     accuracy = math.ceil(rule.points_per_period * period * rule.omega_max / (2 * math.pi))
     stability = math.ceil(period * rule.lambda_max / rule.stability_factor)
     if stability >= EXPONENTIAL_RATIO * accuracy:

@@ -222,12 +222,15 @@ class FilmRK4(SystemStations):
             self._cache[key] = _linearise(self, np.linspace(runup.speed_start, runup.speed_end, EQUILIBRIUM_SPEEDS))
         return self._cache[key]
 
-    def _linear_system(self, lin: Linearised, index: int) -> RotorSystem:
-        """The linear system with the films' coefficients at equilibrium speed ``index`` (damping C + Ω G)."""
+    def _system_at(self, speed: float, k: np.ndarray, c: np.ndarray) -> RotorSystem:
+        """The linear system at ``speed`` with film b's 2×2 coefficients ``k[b]``, ``c[b]`` (damping C + Ω G)."""
         s = self.system
-        return RotorSystem(s.mass, s.stiffness, s.damping + lin.speeds[index] * s.gyroscopic,
-                           s.place_bearings(lin.k[:, index]), s.place_bearings(lin.c[:, index]), s.unbalance,
-                           s.stations, s.parameters, s.bearing_slots)
+        return RotorSystem(s.mass, s.stiffness, s.damping + speed * s.gyroscopic, s.place_bearings(k),
+                           s.place_bearings(c), s.unbalance, s.stations, s.parameters, s.bearing_slots)
+
+    def _linear_system(self, lin: Linearised, index: int) -> RotorSystem:
+        """The linear system with the films' coefficients at equilibrium speed ``index``."""
+        return self._system_at(lin.speeds[index], lin.k[:, index], lin.c[:, index])
 
     def _eigenvalues(self, lin: Linearised, index: int) -> np.ndarray:
         return np.linalg.eigvals(self._linear_system(lin, index).state_matrix())
@@ -263,7 +266,7 @@ class FilmRK4(SystemStations):
         film's stiffness changes fast where the journal rises at low speed), under ``law`` (default
         :meth:`modulation`) at its extremes: (1 ± ε) K, C for the sine law, K + ΔK(τ), C + ΔC(τ) at
         ``STEP_PHASES`` pad phases for moving pads."""
-        law, s = law or self.modulation(), self.system
+        law = law or self.modulation()
         indices = range(lin.speeds.size) if indices is None else indices
         if not law.active:
             return [self._eigenvalues(lin, i) for i in indices]
@@ -275,15 +278,8 @@ class FilmRK4(SystemStations):
         cos, sin = np.cos(np.outer(tau, h)), np.sin(np.outer(tau, h))  # (phases, H)
         dk = np.einsum("ph,bhij->pbij", cos, law.stiffness_cos) + np.einsum("ph,bhij->pbij", sin, law.stiffness_sin)
         dc = np.einsum("ph,bhij->pbij", cos, law.damping_cos) + np.einsum("ph,bhij->pbij", sin, law.damping_sin)
-        out = []
-        for i in indices:
-            speed = lin.speeds[i]
-            for p in range(tau.size):
-                system = RotorSystem(s.mass, s.stiffness, s.damping + speed * s.gyroscopic,
-                                     s.place_bearings(lin.k[:, i] + dk[p]), s.place_bearings(lin.c[:, i] + dc[p]),
-                                     s.unbalance, s.stations, s.parameters, s.bearing_slots)
-                out.append(np.linalg.eigvals(system.state_matrix()))
-        return out
+        return [np.linalg.eigvals(self._system_at(lin.speeds[i], lin.k[:, i] + dk[p], lin.c[:, i] + dc[p])
+                                  .state_matrix()) for i in indices for p in range(tau.size)]
 
     def step(self, excitation, runup: RunUp, control: StepControl) -> tuple[float, dict]:
         if control.step is not None:
@@ -313,8 +309,7 @@ class FilmRK4(SystemStations):
         return Steady(lin.speeds, radius, [(f"critical {k + 1}", float(lin.speeds[i])) for k, i in enumerate(peaks)])
 
     def stable_step(self, excitation) -> float:
-        lin = next(v for v in self._cache.values() if isinstance(v, Linearised))
-        lam = np.concatenate(self._spectra(lin))
+        lam = np.concatenate(self._spectra(self._nearest(None)[0]))
         lam = lam[(lam.real < 0) & (np.abs(lam) > 0)]
         return float(np.min(rk4_stability_radius(np.angle(lam)) / np.abs(lam))) if lam.size else np.inf
 
@@ -325,18 +320,15 @@ class FilmRK4(SystemStations):
         from ..periodic.floquet import MIN_STEPS, FloquetControl, monodromy
 
         lin, index = self._nearest(speed)
-        system = self._linear_system(lin, index)
         if not excitation.active:
-            return float(np.max(np.linalg.eigvals(system.state_matrix()).real))
+            return float(np.max(self._eigenvalues(lin, index).real))
         # the coefficients at ``speed`` itself, interpolated as the kernel does (a parametric band can be
         # narrower than the equilibria's spacing)
         w = float(np.clip(np.interp(speed, lin.speeds, np.arange(lin.speeds.size)), 0, lin.speeds.size - 1))
         i0 = min(int(w), lin.speeds.size - 2)
-        s, f = self.system, w - i0
-        system = RotorSystem(s.mass, s.stiffness, s.damping + speed * s.gyroscopic,
-                             s.place_bearings((1 - f) * lin.k[:, i0] + f * lin.k[:, i0 + 1]),
-                             s.place_bearings((1 - f) * lin.c[:, i0] + f * lin.c[:, i0 + 1]), s.unbalance,
-                             s.stations, s.parameters, s.bearing_slots)
+        f = w - i0
+        system = self._system_at(speed, (1 - f) * lin.k[:, i0] + f * lin.k[:, i0 + 1],
+                                 (1 - f) * lin.c[:, i0] + f * lin.c[:, i0 + 1])
         law = self.modulation(speed)
         # the steps from the frozen spectra over the period (a pad motion can take K + ΔK(τ) through zero)
         control, period = FloquetControl(), 2 * math.pi / law.omega_ex
